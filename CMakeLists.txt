@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(gyrosim VERSION 0.1.0 LANGUAGES CXX)
+
+# gyrosim: lattice-Boltzmann flight simulator for rotorcraft near the ground.
+# Module graph (DESIGN.md §2): core <- lbm <- actuator <- scenarios; core <- dynamics, render.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(GYRO_OFFLOAD "Build kernels for OpenMP target offload (device backend)" OFF)
+set(GYRO_OFFLOAD_FLAGS "" CACHE STRING "Compiler/linker flags that select the offload target")
+option(GYRO_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
+option(GYRO_WERROR "Treat warnings as errors" OFF)
+option(GYRO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GYRO_BUILD_TESTS "Build the test suite" ON)
+option(GYRO_LBM_ONLY "Build only core + lbm + the benchmark (offload compile checks)" OFF)
+
+include(cmake/GyroOptions.cmake)
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(lbm)
+if(GYRO_LBM_ONLY)
+  add_subdirectory(scenarios/bench_only)
+  return()
+endif()
+
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(actuator)
+add_subdirectory(dynamics)
+add_subdirectory(render)
+add_subdirectory(scenarios)
+
+if(GYRO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,28 @@
+# Project-wide compile options, applied through the gyro_options interface target.
+add_library(gyro_options INTERFACE)
+target_compile_options(gyro_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas)
+# sqrt without errno: lets the LES kernels vectorize (errno is never read here)
+target_compile_options(gyro_options INTERFACE -fno-math-errno)
+if(GYRO_WERROR)
+  target_compile_options(gyro_options INTERFACE -Werror)
+endif()
+if(GYRO_NATIVE)
+  target_compile_options(gyro_options INTERFACE -march=native)
+endif()
+if(GYRO_SANITIZE)
+  target_compile_options(gyro_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(gyro_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(GYRO_OFFLOAD)
+  # Offload compilers see the same source; GYRO_OFFLOAD switches the default backend to Device.
+  target_compile_definitions(gyro_options INTERFACE GYRO_OFFLOAD=1)
+  separate_arguments(_gyro_off UNIX_COMMAND "${GYRO_OFFLOAD_FLAGS}")
+  target_compile_options(gyro_options INTERFACE ${_gyro_off})
+  target_link_options(gyro_options INTERFACE ${_gyro_off})
+endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT GYRO_OFFLOAD)
+  # With gcc-12-offload-nvptx/amdgcn installed, plain -fopenmp would also build every target region
+  # for the GPUs; the host build wants host code only.
+  target_compile_options(gyro_options INTERFACE -foffload=disable)
+  target_link_options(gyro_options INTERFACE -foffload=disable)
+endif()

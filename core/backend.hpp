@@ -1,0 +1,230 @@
+#pragma once
+/// core/backend.hpp — the one launch mechanism every lattice kernel goes through (DESIGN.md §9).
+///
+/// A kernel is a trivially copyable functor `f(i, j, k)` (or `f(index)`), built on the host and
+/// passed by value; the backend runs it over a box of cells:
+///   Host   — `omp parallel for` over (k, j) rows, `omp simd` over i (x is the fastest index);
+///   Device — `omp target teams distribute parallel for collapse(3)`; data are device-resident
+///            (allocated with omp_target_alloc), only small arrays cross per step.
+/// The Device backend exists only in offload builds (GYRO_OFFLOAD). GCC 12 crashes on a lambda
+/// defined inside a target region and on firstprivate(f) with collapse(3): f stays implicit.
+#include <omp.h>
+#include <sys/mman.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <utility>
+
+namespace gyro::core {
+
+using Index = std::int64_t;
+
+struct Extent3 {
+  int nx = 0, ny = 0, nz = 0;
+  constexpr Index cells() const { return Index(nx) * ny * nz; }
+  constexpr Index linear(int i, int j, int k) const { return i + Index(nx) * (j + Index(ny) * k); }
+  constexpr bool operator==(const Extent3&) const = default;
+};
+
+/// Half-open box of cells [lo, hi).
+struct Box3 {
+  int lo[3] = {0, 0, 0};
+  int hi[3] = {0, 0, 0};
+  constexpr bool empty() const { return hi[0] <= lo[0] || hi[1] <= lo[1] || hi[2] <= lo[2]; }
+};
+
+struct Host {
+  static constexpr bool on_device = false;
+  static constexpr const char* name = "host";
+};
+#if defined(GYRO_OFFLOAD)
+struct Device {
+  static constexpr bool on_device = true;
+  static constexpr const char* name = "device";
+};
+using DefaultBackend = Device;
+#else
+using DefaultBackend = Host;
+#endif
+
+template <class B, class F>
+void for_each_cell(B, Box3 b, F f) {
+  const int i0 = b.lo[0], i1 = b.hi[0], j0 = b.lo[1], j1 = b.hi[1], k0 = b.lo[2], k1 = b.hi[2];
+  if (b.empty()) return;
+  if constexpr (B::on_device) {
+#pragma omp target teams distribute parallel for collapse(3)
+    for (int k = k0; k < k1; ++k)
+      for (int j = j0; j < j1; ++j)
+        for (int i = i0; i < i1; ++i) f(i, j, k);
+  } else {
+    // Each thread works on its own copy of the functor: a local whose address does not escape, so
+    // GCC keeps its members in registers instead of reloading them after every float store.
+#pragma omp parallel
+    {
+      const F fl = f;
+#pragma omp for collapse(2) schedule(static)
+      for (int k = k0; k < k1; ++k)
+        for (int j = j0; j < j1; ++j) {
+#pragma omp simd
+          for (int i = i0; i < i1; ++i) fl(i, j, k);
+        }
+    }
+  }
+}
+
+template <class B, class F>
+void for_each_cell(B b, Extent3 e, F f) {
+  for_each_cell(b, Box3{{0, 0, 0}, {e.nx, e.ny, e.nz}}, f);
+}
+
+/// f(n) for n in [0, count): sparse lists (boundary cells, forcing points, samples).
+template <class B, class F>
+void for_each_index(B, Index count, F f) {
+  if (count <= 0) return;
+  if constexpr (B::on_device) {
+#pragma omp target teams distribute parallel for
+    for (Index n = 0; n < count; ++n) f(n);
+  } else {
+#pragma omp parallel for schedule(static)
+    for (Index n = 0; n < count; ++n) f(n);
+  }
+}
+
+/// Sum of f(n) over [0, count) in double precision.
+template <class B, class F>
+double reduce_sum(B, Index count, F f) {
+  double s = 0.0;
+  if (count <= 0) return s;
+  if constexpr (B::on_device) {
+#pragma omp target teams distribute parallel for reduction(+ : s) map(tofrom : s)
+    for (Index n = 0; n < count; ++n) s += f(n);
+  } else {
+#pragma omp parallel for schedule(static) reduction(+ : s)
+    for (Index n = 0; n < count; ++n) s += f(n);
+  }
+  return s;
+}
+
+/// Maximum of f(n) over [0, count); f must return a double. NaN never wins a max, so kernels that
+/// look for NaN return +inf for it.
+template <class B, class F>
+double reduce_max(B, Index count, F f) {
+  double m = -1.0e300;
+  if (count <= 0) return m;
+  if constexpr (B::on_device) {
+#pragma omp target teams distribute parallel for reduction(max : m) map(tofrom : m)
+    for (Index n = 0; n < count; ++n) {
+      const double v = f(n);
+      m = v > m ? v : m;
+    }
+  } else {
+#pragma omp parallel for schedule(static) reduction(max : m)
+    for (Index n = 0; n < count; ++n) {
+      const double v = f(n);
+      m = v > m ? v : m;
+    }
+  }
+  return m;
+}
+
+/// Six sums at once (a force and a moment), in double precision. f(n, out) adds into out[0..5].
+struct Sum6 {
+  double v[6] = {0, 0, 0, 0, 0, 0};
+};
+template <class B, class F>
+Sum6 reduce_sum6(B, Index count, F f) {
+  double a = 0, b = 0, c = 0, d = 0, e = 0, g = 0;
+  if (count > 0) {
+    if constexpr (B::on_device) {
+#pragma omp target teams distribute parallel for reduction(+ : a, b, c, d, e, g) map(tofrom : a, b, c, d, e, g)
+      for (Index n = 0; n < count; ++n) {
+        double o[6] = {0, 0, 0, 0, 0, 0};
+        f(n, o);
+        a += o[0], b += o[1], c += o[2], d += o[3], e += o[4], g += o[5];
+      }
+    } else {
+#pragma omp parallel for schedule(static) reduction(+ : a, b, c, d, e, g)
+      for (Index n = 0; n < count; ++n) {
+        double o[6] = {0, 0, 0, 0, 0, 0};
+        f(n, o);
+        a += o[0], b += o[1], c += o[2], d += o[3], e += o[4], g += o[5];
+      }
+    }
+  }
+  return Sum6{{a, b, c, d, e, g}};
+}
+
+/// Owning array in the memory space of backend B. Move-only. Host memory is 64-byte aligned.
+template <class T, class B>
+class Buffer {
+ public:
+  Buffer() = default;
+  explicit Buffer(Index n) : n_(n) {
+    if (n_ <= 0) return;
+    const std::size_t bytes = std::size_t(n_) * sizeof(T);
+    if constexpr (B::on_device) {
+      ptr_ = static_cast<T*>(omp_target_alloc(bytes, omp_get_default_device()));
+    } else {
+      // 2 MiB alignment and transparent huge pages: a D3Q19 step walks 19+ population slabs at once,
+      // and with 4 KiB pages the TLB misses cost more than the arithmetic.
+      constexpr std::size_t kHuge = std::size_t(2) << 20;
+      const bool huge = bytes >= kHuge;
+      const std::size_t align = huge ? kHuge : 64;
+      ptr_ = static_cast<T*>(std::aligned_alloc(align, (bytes + align - 1) / align * align));
+      if (ptr_ && huge) madvise(ptr_, (bytes + align - 1) / align * align, MADV_HUGEPAGE);
+    }
+    if (!ptr_) throw std::bad_alloc();
+  }
+  Buffer(const Buffer&) = delete;
+  Buffer& operator=(const Buffer&) = delete;
+  Buffer(Buffer&& o) noexcept : ptr_(std::exchange(o.ptr_, nullptr)), n_(std::exchange(o.n_, 0)) {}
+  Buffer& operator=(Buffer&& o) noexcept {
+    if (this != &o) {
+      release();
+      ptr_ = std::exchange(o.ptr_, nullptr);
+      n_ = std::exchange(o.n_, 0);
+    }
+    return *this;
+  }
+  ~Buffer() { release(); }
+
+  T* data() const { return ptr_; }
+  Index size() const { return n_; }
+
+  void copy_from_host(const T* src, Index count, Index offset = 0) {
+    if (count <= 0) return;
+    if constexpr (B::on_device) {
+      omp_target_memcpy(ptr_, const_cast<T*>(src), std::size_t(count) * sizeof(T), std::size_t(offset) * sizeof(T),
+                        0, omp_get_default_device(), omp_get_initial_device());
+    } else {
+      std::memcpy(ptr_ + offset, src, std::size_t(count) * sizeof(T));
+    }
+  }
+  void copy_to_host(T* dst, Index count, Index offset = 0) const {
+    if (count <= 0) return;
+    if constexpr (B::on_device) {
+      omp_target_memcpy(dst, ptr_, std::size_t(count) * sizeof(T), 0, std::size_t(offset) * sizeof(T),
+                        omp_get_initial_device(), omp_get_default_device());
+    } else {
+      std::memcpy(dst, ptr_ + offset, std::size_t(count) * sizeof(T));
+    }
+  }
+
+ private:
+  void release() {
+    if (!ptr_) return;
+    if constexpr (B::on_device) {
+      omp_target_free(ptr_, omp_get_default_device());
+    } else {
+      std::free(ptr_);
+    }
+    ptr_ = nullptr;
+    n_ = 0;
+  }
+  T* ptr_ = nullptr;
+  Index n_ = 0;
+};
+
+}  // namespace gyro::core

@@ -1,0 +1,5 @@
+#include "dynamics/module.hpp"
+
+namespace gyro::dynamics {
+const char* module_name() { return "dynamics"; }
+}  // namespace gyro::dynamics

@@ -1,0 +1,2 @@
+add_library(gyro_lbm solver.cpp bodies.cpp)
+target_link_libraries(gyro_lbm PUBLIC gyro_core)

@@ -1,0 +1,117 @@
+#pragma once
+/// lbm/collision.hpp — the per-cell collision: BGK or TRT, Smagorinsky–Lilly LES, Guo forcing.
+/// Populations are shifted by their weights, fs_i = f_i − w_i, so float32 keeps the small deviations
+/// from rest (FluidX3D habit; Lehmann et al. 2022).
+///
+/// References:
+///  [Guo02] Guo, Zheng & Shi, Phys. Rev. E 65, 046308 (2002): forcing term and velocity shift.
+///  [Gin08] Ginzburg, Verhaeghe & d'Humières, Commun. Comput. Phys. 3 (2008): TRT, magic Λ.
+///  [Hou96] Hou, Sterling, Chen & Doolen, Fields Inst. Commun. 6 (1996): LBM Smagorinsky,
+///          τ = ½(τ0 + sqrt(τ0² + 18√2 C_s² |Π_neq| / ρ)) in lattice units (Δ = 1).
+#include <cmath>
+#include <type_traits>
+
+#include "core/pragma.hpp"
+#include "lbm/lattice.hpp"
+
+namespace gyro::lbm {
+
+struct Bgk {
+  static constexpr const char* name = "BGK";
+};
+struct Trt {
+  static constexpr const char* name = "TRT";
+};
+
+/// Everything the collision needs, in lattice units; trivially copyable into kernels.
+struct CollisionParams {
+  float omega = 1.0f;        // 1/τ0, molecular viscosity ν = (τ0 − ½)/3
+  float trt_lambda = 3.0f / 16.0f;  // Λ = (τ+ − ½)(τ− − ½); 3/16 puts half-way walls mid-link
+  float les_k = 0.0f;        // 18√2 C_s², 0 without LES
+  float force[3] = {0, 0, 0};  // uniform force density (frame acceleration, gravity-like drives)
+};
+
+/// Density deviation and momentum of shifted populations.
+template <class L>
+inline void moments(const float (&fs)[L::Q], float& drho, float& jx, float& jy, float& jz) {
+  drho = 0.f, jx = 0.f, jy = 0.f, jz = 0.f;
+  GYRO_UNROLL
+  for (int i = 0; i < L::Q; ++i) {
+    drho += fs[i];
+    jx += float(L::cx(i)) * fs[i];
+    jy += float(L::cy(i)) * fs[i];
+    jz += float(L::cz(i)) * fs[i];
+  }
+}
+
+/// Shifted second-order equilibrium: feq_i − w_i = w_i (δρ + ρ(3 c·u + 4.5 (c·u)² − 1.5 u²)).
+template <class L>
+inline void equilibrium(float drho, float ux, float uy, float uz, float (&feq)[L::Q]) {
+  const float rho = 1.0f + drho;
+  const float u2 = 1.5f * (ux * ux + uy * uy + uz * uz);
+  GYRO_UNROLL
+  for (int i = 0; i < L::Q; ++i) {
+    const float cu = float(L::cx(i)) * ux + float(L::cy(i)) * uy + float(L::cz(i)) * uz;
+    feq[i] = L::w(i) * (drho + rho * (3.0f * cu + 4.5f * cu * cu - u2));
+  }
+}
+
+/// Collide in place. fx, fy, fz: total force density on the cell (uniform + sparse). Returns nothing;
+/// the velocity used is the Guo-shifted one, u = (Σ c f + F/2)/ρ [Guo02 eq. 20].
+template <class L, class Op, bool Les>
+inline void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, float fy, float fz) {
+  float drho, jx, jy, jz;
+  moments<L>(fs, drho, jx, jy, jz);
+  const float rho = 1.0f + drho;
+  const float inv_rho = 1.0f / rho;
+  const float ux = (jx + 0.5f * fx) * inv_rho, uy = (jy + 0.5f * fy) * inv_rho, uz = (jz + 0.5f * fz) * inv_rho;
+  float feq[L::Q];
+  equilibrium<L>(drho, ux, uy, uz, feq);
+
+  float omega = p.omega;
+  if constexpr (Les) {
+    // |Π_neq| = sqrt(Π:Π), Π_ab = Σ c_a c_b (f − feq) [Hou96]
+    float pxx = 0, pyy = 0, pzz = 0, pxy = 0, pxz = 0, pyz = 0;
+    GYRO_UNROLL
+    for (int i = 1; i < L::Q; ++i) {
+      const float d = fs[i] - feq[i];
+      const float cx = float(L::cx(i)), cy = float(L::cy(i)), cz = float(L::cz(i));
+      pxx += cx * cx * d, pyy += cy * cy * d, pzz += cz * cz * d;
+      pxy += cx * cy * d, pxz += cx * cz * d, pyz += cy * cz * d;
+    }
+    const float q = std::sqrt(pxx * pxx + pyy * pyy + pzz * pzz + 2.0f * (pxy * pxy + pxz * pxz + pyz * pyz));
+    const float tau0 = 1.0f / p.omega;
+    omega = 2.0f / (tau0 + std::sqrt(tau0 * tau0 + p.les_k * q * inv_rho));  // [Hou96]
+  }
+  const float uf = ux * fx + uy * fy + uz * fz;
+
+  if constexpr (std::is_same_v<Op, Bgk>) {
+    const float cf = 1.0f - 0.5f * omega;
+    GYRO_UNROLL
+    for (int i = 0; i < L::Q; ++i) {
+      const float cx = float(L::cx(i)), cy = float(L::cy(i)), cz = float(L::cz(i));
+      const float cu = cx * ux + cy * uy + cz * uz, cF = cx * fx + cy * fy + cz * fz;
+      const float s = L::w(i) * (3.0f * (cF - uf) + 9.0f * cu * cF);  // [Guo02 eq. 20]
+      fs[i] += omega * (feq[i] - fs[i]) + cf * s;
+    }
+  } else {
+    // TRT: ω+ acts on the even (symmetric) part, ω− on the odd part, with Λ fixed [Gin08].
+    const float om_p = omega;
+    const float om_m = 1.0f / (p.trt_lambda / (1.0f / om_p - 0.5f) + 0.5f);
+    const float cf_p = 1.0f - 0.5f * om_p, cf_m = 1.0f - 0.5f * om_m;
+    fs[0] += om_p * (feq[0] - fs[0]) - cf_p * L::w(0) * 3.0f * uf;
+    GYRO_UNROLL
+    for (int i = 1; i < L::Q; i += 2) {
+      const float cx = float(L::cx(i)), cy = float(L::cy(i)), cz = float(L::cz(i));
+      const float cu = cx * ux + cy * uy + cz * uz, cF = cx * fx + cy * fy + cz * fz;
+      const float fp = 0.5f * (fs[i] + fs[i + 1]), fm = 0.5f * (fs[i] - fs[i + 1]);
+      const float ep = 0.5f * (feq[i] + feq[i + 1]), em = 0.5f * (feq[i] - feq[i + 1]);
+      const float sp = L::w(i) * (9.0f * cu * cF - 3.0f * uf), sm = L::w(i) * 3.0f * cF;
+      const float dp = om_p * (ep - fp) + cf_p * sp, dm = om_m * (em - fm) + cf_m * sm;
+      fs[i] += dp + dm;
+      fs[i + 1] += dp - dm;
+    }
+  }
+}
+
+}  // namespace gyro::lbm

@@ -1,0 +1,34 @@
+#pragma once
+/// lbm/flags.hpp — one byte of cell flags (1 B/cell of memory traffic in the bulk kernel).
+///   bits 0–1  type: fluid, solid (half-way bounce-back wall), open (domain-face far-field cell)
+///   bit  2    near-solid: at least one neighbour is solid (bounce-back links to handle)
+///   bit  3    forced: the cell is in the sparse force list this step
+///   bit  4    domain edge: the cell lies on the outer layer (its neighbours wrap periodically)
+///   bits 5–7  material of a solid cell (0 = fixed wall, 1–7 bodies with their own motion/loads);
+///             for a non-solid cell bit 5 marks the sponge layer
+/// A cell whose byte is 0 is plain interior fluid and takes the vectorized bulk path; every other
+/// non-solid cell is on the sparse "special" list and takes the general path.
+#include <cstdint>
+
+namespace gyro::lbm {
+
+using Flag = std::uint8_t;
+
+inline constexpr Flag kTypeMask = 0x03;
+inline constexpr Flag kFluid = 0x00;
+inline constexpr Flag kSolid = 0x01;
+inline constexpr Flag kOpen = 0x02;
+inline constexpr Flag kNearSolid = 0x04;
+inline constexpr Flag kForced = 0x08;
+inline constexpr Flag kEdge = 0x10;
+inline constexpr Flag kSponge = 0x20;     // non-solid cells only: inside the sponge layer
+inline constexpr int kMaterialShift = 5;
+inline constexpr int kMaxMaterials = 8;
+
+constexpr Flag flag_type(Flag f) { return f & kTypeMask; }
+constexpr int flag_material(Flag f) { return f >> kMaterialShift; }
+constexpr Flag solid_flag(int material) { return Flag(kSolid | (material << kMaterialShift)); }
+/// Bits that put a cell on the static special list (all but the per-step forced bit).
+constexpr bool is_static_special(Flag f) { return (f & Flag(~kForced)) != 0; }
+
+}  // namespace gyro::lbm

@@ -1,0 +1,344 @@
+#pragma once
+/// lbm/kernels.hpp — the per-cell kernels of one LBM step, as trivially copyable functors that the
+/// core backend launches (AMReX/Oceananigans habit). No virtual calls, exceptions or containers.
+///
+///   BulkStep     interior cells whose flag byte is 0: affine neighbour offsets (no wrap), so the host
+///                backend vectorizes it with contiguous loads;
+///   SpecialStep  the sparse list of every other non-solid cell (domain edges with periodic wrap,
+///                bounce-back links, open far-field faces, sponge, sparse forces);
+///   FacePrepass  macroscopic state next to each open face, read before the step (zero-gradient and
+///                density extrapolation);
+///   read_cell    pre-collision populations of any cell (sampling, diagnostics), walls included.
+#include <cstdint>
+
+#include "core/backend.hpp"
+#include "lbm/collision.hpp"
+#include "lbm/flags.hpp"
+#include "lbm/lattice.hpp"
+#include "lbm/streaming.hpp"
+
+namespace gyro::lbm {
+
+/// Grid geometry as kernels see it. Offsets along a dimension of size 1 are 0 (periodic onto itself).
+struct Grid {
+  int nx = 1, ny = 1, nz = 1;
+  Index n_cells = 0;
+  Index ox = 0, oy = 0, oz = 0;  // neighbour offsets per unit step in x, y, z
+
+  static Grid make(core::Extent3 e) {
+    Grid g;
+    g.nx = e.nx, g.ny = e.ny, g.nz = e.nz;
+    g.n_cells = e.cells();
+    g.ox = e.nx > 1 ? 1 : 0;
+    g.oy = e.ny > 1 ? Index(e.nx) : 0;
+    g.oz = e.nz > 1 ? Index(e.nx) * e.ny : 0;
+    return g;
+  }
+  Index linear(int i, int j, int k) const { return i + Index(nx) * (j + Index(ny) * k); }
+  void coords(Index n, int& i, int& j, int& k) const {
+    i = int(n % nx);
+    const Index r = n / nx;
+    j = int(r % ny);
+    k = int(r / ny);
+  }
+  static int wrap(int a, int n) { return a < 0 ? a + n : (a >= n ? a - n : a); }
+  Index neighbour(int i, int j, int k, int cx, int cy, int cz) const {
+    return linear(wrap(i + cx, nx), wrap(j + cy, ny), wrap(k + cz, nz));
+  }
+};
+
+/// Rigid motion of each solid material, lattice units: u_wall(x) = u + ω × (x − centre).
+struct WallMotion {
+  float u[kMaxMaterials][3] = {};
+  float omega[kMaxMaterials][3] = {};
+  float centre[kMaxMaterials][3] = {};
+  bool moving[kMaxMaterials] = {};
+
+  /// c · u_wall at the link midpoint x.
+  float c_dot_u(int m, float cx, float cy, float cz, float x, float y, float z) const {
+    if (!moving[m]) return 0.0f;
+    const float rx = x - centre[m][0], ry = y - centre[m][1], rz = z - centre[m][2];
+    const float ux = u[m][0] + omega[m][1] * rz - omega[m][2] * ry;
+    const float uy = u[m][1] + omega[m][2] * rx - omega[m][0] * rz;
+    const float uz = u[m][2] + omega[m][0] * ry - omega[m][1] * rx;
+    return cx * ux + cy * uy + cz * uz;
+  }
+};
+
+/// Far-field faces, in the order x−, x+, y−, y+, z−, z+.
+enum class FaceKind : int {
+  Periodic = 0,     // wrap (the default)
+  Equilibrium = 1,  // f = feq(ρ∞, u∞)
+  Inflow = 2,       // velocity inlet: u = u∞ (+ profile), ρ from the inner neighbour
+  Outflow = 3,      // pressure outlet: ρ = ρ∞, u zero-gradient from the inner neighbour
+};
+
+struct OpenFaces {
+  int kind[6] = {0, 0, 0, 0, 0, 0};
+  float rho_inf = 1.0f;
+  float u_inf[3] = {0, 0, 0};
+  float* state = nullptr;           // 4 floats (ρ, ux, uy, uz) per face cell, written by FacePrepass
+  const float* profile = nullptr;   // optional 3 floats per face cell added to u∞ on inflow faces
+  Index offset[6] = {0, 0, 0, 0, 0, 0};  // start of each face's plane in state/profile (in cells)
+  bool any = false;
+
+  /// First open face the cell lies on (−1 if none) and the cell's index in that face's plane.
+  int face_of(const Grid& g, int i, int j, int k, Index& plane) const {
+    const int on[6] = {i == 0, i == g.nx - 1, j == 0, j == g.ny - 1, k == 0, k == g.nz - 1};
+    for (int f = 0; f < 6; ++f) {
+      if (kind[f] == 0 || !on[f]) continue;
+      const int axis = f / 2;
+      plane = axis == 0 ? j + Index(g.ny) * k : (axis == 1 ? i + Index(g.nx) * k : i + Index(g.nx) * j);
+      return f;
+    }
+    return -1;
+  }
+};
+
+/// Absorbing layer in front of the Outflow faces: it damps what leaves so that it does not reflect.
+struct Sponge {
+  int thickness = 0;         // cells from an Outflow face
+  float strength = 0.0f;     // relaxation towards feq(ρ∞, u∞) at the face, ramped quadratically to 0
+};
+
+/// Sorted sparse force list: cell indices and force density (3 floats each), lattice units.
+struct SparseForces {
+  const Index* cells = nullptr;
+  const float* force = nullptr;
+  Index count = 0;
+
+  /// Binary search; false if the cell is not in the list.
+  bool find(Index n, float& fx, float& fy, float& fz) const {
+    Index lo = 0, hi = count;
+    while (lo < hi) {
+      const Index mid = (lo + hi) / 2;
+      if (cells[mid] < n) lo = mid + 1; else hi = mid;
+    }
+    if (lo < count && cells[lo] == n) {
+      fx = force[3 * lo], fy = force[3 * lo + 1], fz = force[3 * lo + 2];
+      return true;
+    }
+    return false;
+  }
+};
+
+/// Pre-collision populations of cell (i, j, k) at a step of parity Odd, with wrap and bounce-back.
+template <class L, bool Odd>
+inline void read_cell(const float* f, const Flag* flags, const Grid& g, const WallMotion& walls, int i, int j, int k,
+                      float (&fs)[L::Q]) {
+  const Index N = g.n_cells;
+  const Index n = g.linear(i, j, k);
+  const bool near = (flags[n] & kNearSolid) != 0;
+  fs[0] = f[n];
+  GYRO_UNROLL
+  for (int q = 1; q < L::Q; q += 2) {
+    const int cx = L::cx(q), cy = L::cy(q), cz = L::cz(q);
+    const Index np = g.neighbour(i, j, k, cx, cy, cz);
+    fs[q] = f[own_slot<Odd>(q) * N + n];
+    fs[q + 1] = f[nb_slot<Odd>(q) * N + np];
+    if (near) {
+      const Flag fp = flags[np];
+      if (flag_type(fp) == kSolid) {
+        // wall at n + c_q/2; f_{q+1} = f*_q − 6 w_q c_q·u_w
+        const float cu = walls.c_dot_u(flag_material(fp), float(cx), float(cy), float(cz), i + 0.5f * cx,
+                                       j + 0.5f * cy, k + 0.5f * cz);
+        fs[q + 1] = f[own_slot<Odd>(q) * N + np] - 6.0f * L::w(q) * cu;
+      }
+      const Index nm = g.neighbour(i, j, k, -cx, -cy, -cz);
+      const Flag fm = flags[nm];
+      if (flag_type(fm) == kSolid) {
+        const float cu = walls.c_dot_u(flag_material(fm), float(cx), float(cy), float(cz), i - 0.5f * cx,
+                                       j - 0.5f * cy, k - 0.5f * cz);
+        fs[q] = f[nb_slot<Odd>(q) * N + n] + 6.0f * L::w(q) * cu;
+      }
+    }
+  }
+}
+
+template <class L, bool Odd>
+inline void write_cell(float* f, const Grid& g, int i, int j, int k, const float (&fs)[L::Q]) {
+  const Index N = g.n_cells;
+  const Index n = g.linear(i, j, k);
+  f[n] = fs[0];
+  GYRO_UNROLL
+  for (int q = 1; q < L::Q; q += 2) {
+    const Index np = g.neighbour(i, j, k, L::cx(q), L::cy(q), L::cz(q));
+    f[nb_slot<Odd>(q) * N + np] = fs[q];
+    f[own_slot<Odd>(q) * N + n] = fs[q + 1];
+  }
+}
+
+/// ρ and u of shifted populations (u includes half the uniform force, as the collision uses).
+template <class L>
+inline void macroscopic(const float (&fs)[L::Q], const float* force, float& rho, float& ux, float& uy, float& uz) {
+  float drho, jx, jy, jz;
+  moments<L>(fs, drho, jx, jy, jz);
+  rho = 1.0f + drho;
+  ux = (jx + 0.5f * force[0]) / rho, uy = (jy + 0.5f * force[1]) / rho, uz = (jz + 0.5f * force[2]) / rho;
+}
+
+/// Plain interior fluid, vectorized on the host. Branch-free so that GCC vectorizes it: every cell
+/// of the interior box is loaded and collided, and cells with any flag bit set (solid or special)
+/// store back exactly what they loaded. That is safe because in esoteric pull no other cell touches
+/// those slots in this step; SpecialStep then updates those cells properly.
+template <class L, class Op, bool Les, bool Odd>
+struct BulkStep {
+  float* f;
+  const Flag* flags;
+  Grid g;
+  CollisionParams p;
+
+  void operator()(int i, int j, int k) const {
+    const Index N = g.n_cells;
+    const Index n = g.linear(i, j, k);
+    const bool plain = flags[n] == 0;
+    float fs[L::Q], old[L::Q];
+    old[0] = f[n];
+    GYRO_UNROLL
+    for (int q = 1; q < L::Q; q += 2) {
+      const Index np = n + L::cx(q) * g.ox + L::cy(q) * g.oy + L::cz(q) * g.oz;
+      old[q] = f[own_slot<Odd>(q) * N + n];
+      old[q + 1] = f[nb_slot<Odd>(q) * N + np];
+    }
+    GYRO_UNROLL
+    for (int q = 0; q < L::Q; ++q) fs[q] = old[q];
+    collide<L, Op, Les>(fs, p, p.force[0], p.force[1], p.force[2]);
+    f[n] = plain ? fs[0] : old[0];
+    GYRO_UNROLL
+    for (int q = 1; q < L::Q; q += 2) {
+      const Index np = n + L::cx(q) * g.ox + L::cy(q) * g.oy + L::cz(q) * g.oz;
+      // a skipped cell puts each value back into the slot it came from
+      f[nb_slot<Odd>(q) * N + np] = plain ? fs[q] : old[q + 1];
+      f[own_slot<Odd>(q) * N + n] = plain ? fs[q + 1] : old[q];
+    }
+  }
+};
+
+/// Every non-bulk fluid or open cell. `list` is the static special list, or (forced_list = true) the
+/// sparse force list, in which case cells that are also static-special are skipped (they are on the
+/// static list and find their force there).
+template <class L, class Op, bool Les, bool Odd>
+struct SpecialStep {
+  float* f;
+  const Flag* flags;
+  const Index* list;
+  bool forced_list;
+  Grid g;
+  CollisionParams p;
+  WallMotion walls;
+  OpenFaces open;
+  Sponge sponge;
+  SparseForces sparse;
+
+  void operator()(Index m) const {
+    const Index n = list[m];
+    const Flag fl = flags[n];
+    if (forced_list && is_static_special(fl)) return;
+    if (flag_type(fl) == kSolid) return;
+    int i, j, k;
+    g.coords(n, i, j, k);
+    float fs[L::Q];
+    read_cell<L, Odd>(f, flags, g, walls, i, j, k, fs);
+
+    if (flag_type(fl) == kOpen) {
+      Index plane = 0;
+      const int face = open.face_of(g, i, j, k, plane);
+      float rho = open.rho_inf, ux = open.u_inf[0], uy = open.u_inf[1], uz = open.u_inf[2];
+      if (face >= 0) {
+        const float* s = open.state + 4 * (open.offset[face] + plane);
+        if (open.kind[face] == int(FaceKind::Inflow)) {
+          rho = s[0];
+          if (open.profile) {
+            const float* pr = open.profile + 3 * (open.offset[face] + plane);
+            ux += pr[0], uy += pr[1], uz += pr[2];
+          }
+        } else if (open.kind[face] == int(FaceKind::Outflow)) {
+          ux = s[1], uy = s[2], uz = s[3];
+        }
+      }
+      equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
+      write_cell<L, Odd>(f, g, i, j, k, fs);
+      return;
+    }
+
+    float fx = p.force[0], fy = p.force[1], fz = p.force[2];
+    if (fl & kForced) {
+      float sx = 0, sy = 0, sz = 0;
+      if (forced_list) {
+        sx = sparse.force[3 * m], sy = sparse.force[3 * m + 1], sz = sparse.force[3 * m + 2];
+      } else {
+        sparse.find(n, sx, sy, sz);
+      }
+      fx += sx, fy += sy, fz += sz;
+    }
+    collide<L, Op, Les>(fs, p, fx, fy, fz);
+
+    if ((fl & kSponge) && sponge.thickness > 0) {
+      const int d = distance_to_open_face(i, j, k);
+      if (d < sponge.thickness) {
+        const float r = float(sponge.thickness - d) / float(sponge.thickness);
+        const float sigma = sponge.strength * r * r;
+        float feq[L::Q];
+        equilibrium<L>(open.rho_inf - 1.0f, open.u_inf[0], open.u_inf[1], open.u_inf[2], feq);
+        GYRO_UNROLL
+        for (int q = 0; q < L::Q; ++q) fs[q] += sigma * (feq[q] - fs[q]);
+      }
+    }
+    write_cell<L, Odd>(f, g, i, j, k, fs);
+  }
+
+  int distance_to_open_face(int i, int j, int k) const {
+    int d = 1 << 30;
+    const int dist[6] = {i, g.nx - 1 - i, j, g.ny - 1 - j, k, g.nz - 1 - k};
+    for (int a = 0; a < 6; ++a)
+      if (open.kind[a] == int(FaceKind::Outflow) && dist[a] < d) d = dist[a];
+    return d;
+  }
+};
+
+/// For each face cell of the open faces: the macroscopic state of the nearest interior cell.
+/// `face_cells` lists, per entry, the face index in the low 3 bits and the plane index above them.
+template <class L, bool Odd>
+struct FacePrepass {
+  const float* f;
+  const Flag* flags;
+  const Index* entries;
+  Grid g;
+  WallMotion walls;
+  OpenFaces open;
+  float force[3];
+
+  void operator()(Index m) const {
+    const Index e = entries[m];
+    const int face = int(e & 7);
+    const Index plane = e >> 3;
+    const int axis = face / 2;
+    int i = 0, j = 0, k = 0;
+    if (axis == 0) {
+      j = int(plane % g.ny), k = int(plane / g.ny);
+      i = (face & 1) ? g.nx - 1 : 0;
+    } else if (axis == 1) {
+      i = int(plane % g.nx), k = int(plane / g.nx);
+      j = (face & 1) ? g.ny - 1 : 0;
+    } else {
+      i = int(plane % g.nx), j = int(plane / g.nx);
+      k = (face & 1) ? g.nz - 1 : 0;
+    }
+    // one cell inwards along every open axis the cell touches
+    i = clamp_open(i, g.nx, 0), j = clamp_open(j, g.ny, 1), k = clamp_open(k, g.nz, 2);
+    float fs[L::Q];
+    read_cell<L, Odd>(f, flags, g, walls, i, j, k, fs);
+    float rho, ux, uy, uz;
+    macroscopic<L>(fs, force, rho, ux, uy, uz);
+    float* s = open.state + 4 * (open.offset[face] + plane);
+    s[0] = rho, s[1] = ux, s[2] = uy, s[3] = uz;
+  }
+  int clamp_open(int a, int n, int axis) const {
+    if (n < 3) return a;
+    if (a == 0 && open.kind[2 * axis] != 0) return 1;
+    if (a == n - 1 && open.kind[2 * axis + 1] != 0) return n - 2;
+    return a;
+  }
+};
+
+}  // namespace gyro::lbm

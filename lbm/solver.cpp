@@ -1,0 +1,518 @@
+#include "lbm/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "lbm/readout.hpp"
+
+namespace gyro::lbm {
+
+using core::ConfigError;
+using core::fmt;
+
+void validate(const SolverConfig& c) {
+  const auto& e = c.extent;
+  if (e.nx < 1 || e.ny < 1 || e.nz < 1 || e.cells() > (Index(1) << 34))
+    throw ConfigError(fmt("solver: extent {}×{}×{}; allowed: each ≥ 1 and at most 2^34 cells", e.nx, e.ny, e.nz));
+  if (!(c.tau > 0.5) || !std::isfinite(c.tau))
+    throw ConfigError(fmt("solver: tau = {}; allowed: tau > 0.5 (stability bound of the BGK/TRT relaxation)", c.tau));
+  if (!(c.trt_lambda > 0.0)) throw ConfigError(fmt("solver: trt_lambda = {}; allowed: > 0", c.trt_lambda));
+  if (!(c.smagorinsky_c >= 0.0 && c.smagorinsky_c <= 0.5))
+    throw ConfigError(fmt("solver: smagorinsky_c = {}; allowed: 0 … 0.5", c.smagorinsky_c));
+  if (!(c.rho_inf > 0.5 && c.rho_inf < 1.5)) throw ConfigError(fmt("solver: rho_inf = {}; allowed: 0.5 … 1.5", c.rho_inf));
+  if (c.sponge_cells < 0) throw ConfigError(fmt("solver: sponge_cells = {}; allowed: ≥ 0", c.sponge_cells));
+  if (!(c.sponge_strength >= 0.0 && c.sponge_strength <= 1.0))
+    throw ConfigError(fmt("solver: sponge_strength = {}; allowed: 0 … 1", c.sponge_strength));
+  if (c.watchdog_every < 0) throw ConfigError(fmt("solver: watchdog_every = {}; allowed: ≥ 0", c.watchdog_every));
+  for (int f = 0; f < 6; ++f) {
+    const int a = f / 2;
+    const int n = a == 0 ? e.nx : (a == 1 ? e.ny : e.nz);
+    if (c.faces[f] != FaceKind::Periodic && n < 3)
+      throw ConfigError(fmt("solver: face {} is open but the domain is {} cells thick there; allowed: ≥ 3", f, n));
+  }
+}
+
+template <class L, class B>
+Solver<L, B>::Solver(const SolverConfig& config)
+    : cfg_(config),
+      grid_(Grid::make(config.extent)),
+      f_(Index(L::Q) * config.extent.cells()),
+      flags_(config.extent.cells()),
+      flags_host_(std::size_t(config.extent.cells()), kFluid) {
+  validate(cfg_);
+  commit_geometry();
+  initialize_uniform(cfg_.rho_inf, cfg_.u_inf);
+}
+
+template <class L, class B>
+template <class Fn>
+void Solver<L, B>::dispatch(bool odd, Fn&& fn) const {
+  const bool les = cfg_.smagorinsky_c > 0.0;
+  auto by_parity = [&]<class Op, bool Les>() {
+    if (odd) fn.template operator()<Op, Les, true>();
+    else fn.template operator()<Op, Les, false>();
+  };
+  if (cfg_.collision == CollisionKind::Bgk) {
+    if (les) by_parity.template operator()<Bgk, true>();
+    else by_parity.template operator()<Bgk, false>();
+  } else {
+    if (les) by_parity.template operator()<Trt, true>();
+    else by_parity.template operator()<Trt, false>();
+  }
+}
+
+template <class L, class B>
+CollisionParams Solver<L, B>::collision_params() const {
+  CollisionParams p;
+  p.omega = float(1.0 / cfg_.tau);
+  p.trt_lambda = float(cfg_.trt_lambda);
+  p.les_k = float(18.0 * std::sqrt(2.0) * cfg_.smagorinsky_c * cfg_.smagorinsky_c);
+  for (int a = 0; a < 3; ++a) p.force[a] = uniform_force_[a];
+  return p;
+}
+
+template <class L, class B>
+OpenFaces Solver<L, B>::open_faces() const {
+  OpenFaces o;
+  for (int f = 0; f < 6; ++f) {
+    o.kind[f] = int(cfg_.faces[f]);
+    o.offset[f] = face_offset_[f];
+    o.any = o.any || o.kind[f] != 0;
+  }
+  o.rho_inf = float(cfg_.rho_inf);
+  for (int a = 0; a < 3; ++a) o.u_inf[a] = float(cfg_.u_inf[a]);
+  o.state = face_state_.data();
+  o.profile = has_profile_ ? face_profile_.data() : nullptr;
+  return o;
+}
+
+template <class L, class B>
+Sponge Solver<L, B>::sponge() const {
+  return Sponge{cfg_.sponge_cells, float(cfg_.sponge_strength)};
+}
+
+template <class L, class B>
+void Solver<L, B>::set_solid(int i, int j, int k, int material) {
+  if (material < 0 || material >= kMaxMaterials)
+    throw ConfigError(fmt("solver: material {}; allowed: 0 … {}", material, kMaxMaterials - 1));
+  flags_host_[std::size_t(grid_.linear(i, j, k))] = solid_flag(material);
+  geometry_committed_ = false;
+}
+
+template <class L, class B>
+void Solver<L, B>::set_fluid(int i, int j, int k) {
+  flags_host_[std::size_t(grid_.linear(i, j, k))] = kFluid;
+  geometry_committed_ = false;
+}
+
+template <class L, class B>
+bool Solver<L, B>::is_solid(int i, int j, int k) const {
+  return flag_type(flags_host_[std::size_t(grid_.linear(i, j, k))]) == kSolid;
+}
+
+template <class L, class B>
+void Solver<L, B>::commit_geometry() {
+  const Grid& g = grid_;
+  const int n[3] = {g.nx, g.ny, g.nz};
+  bool open[6];
+  for (int f = 0; f < 6; ++f) open[f] = cfg_.faces[f] != FaceKind::Periodic;
+
+  std::vector<Index> special, near;
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const Index c = g.linear(i, j, k);
+        Flag& fl = flags_host_[std::size_t(c)];
+        if (flag_type(fl) == kSolid) continue;
+        const int x[3] = {i, j, k};
+        fl = kFluid;
+        int dist = 1 << 30;
+        for (int a = 0; a < 3; ++a) {
+          if (n[a] > 1 && (x[a] == 0 || x[a] == n[a] - 1)) fl |= kEdge;
+          if (open[2 * a] && x[a] == 0) fl = Flag((fl & ~kTypeMask) | kOpen);
+          if (open[2 * a + 1] && x[a] == n[a] - 1) fl = Flag((fl & ~kTypeMask) | kOpen);
+          if (cfg_.faces[2 * a] == FaceKind::Outflow) dist = std::min(dist, x[a]);
+          if (cfg_.faces[2 * a + 1] == FaceKind::Outflow) dist = std::min(dist, n[a] - 1 - x[a]);
+        }
+        if (flag_type(fl) == kFluid && dist < cfg_.sponge_cells) fl |= kSponge;
+        for (int q = 1; q < L::Q; ++q) {
+          const Index nb = g.neighbour(i, j, k, L::cx(q), L::cy(q), L::cz(q));
+          if (flag_type(flags_host_[std::size_t(nb)]) == kSolid) {
+            fl |= kNearSolid;
+            break;
+          }
+        }
+        if (is_static_special(fl)) special.push_back(c);
+        if (fl & kNearSolid) near.push_back(c);
+      }
+  // the forced bit survives geometry changes
+  for (Index c : forced_host_) {
+    Flag& fl = flags_host_[std::size_t(c)];
+    if (flag_type(fl) != kSolid) fl |= kForced;
+  }
+
+  flags_.copy_from_host(flags_host_.data(), Index(flags_host_.size()));
+  special_count_ = Index(special.size());
+  special_ = core::Buffer<Index, B>(special_count_);
+  special_.copy_from_host(special.data(), special_count_);
+  near_solid_count_ = Index(near.size());
+  near_solid_ = core::Buffer<Index, B>(near_solid_count_);
+  near_solid_.copy_from_host(near.data(), near_solid_count_);
+
+  // face planes of the open faces that need the neighbour state
+  std::vector<Index> entries;
+  Index offset = 0;
+  for (int f = 0; f < 6; ++f) {
+    face_offset_[f] = offset;
+    if (!open[f]) continue;
+    const int a = f / 2;
+    const Index plane = a == 0 ? Index(g.ny) * g.nz : (a == 1 ? Index(g.nx) * g.nz : Index(g.nx) * g.ny);
+    if (cfg_.faces[f] != FaceKind::Equilibrium)
+      for (Index p = 0; p < plane; ++p) entries.push_back((p << 3) | f);
+    offset += plane;
+  }
+  if (offset != face_cells_) {
+    face_cells_ = offset;
+    face_state_ = core::Buffer<float, B>(4 * face_cells_);
+    std::vector<float> init(std::size_t(4 * face_cells_));
+    for (Index p = 0; p < face_cells_; ++p) {
+      init[std::size_t(4 * p)] = float(cfg_.rho_inf);
+      for (int a = 0; a < 3; ++a) init[std::size_t(4 * p + 1 + a)] = float(cfg_.u_inf[a]);
+    }
+    face_state_.copy_from_host(init.data(), Index(init.size()));
+    has_profile_ = false;
+  }
+  face_entry_count_ = Index(entries.size());
+  face_entries_ = core::Buffer<Index, B>(face_entry_count_);
+  face_entries_.copy_from_host(entries.data(), face_entry_count_);
+  geometry_committed_ = true;
+}
+
+template <class L, class B>
+void Solver<L, B>::set_wall_motion(int material, std::array<double, 3> u, std::array<double, 3> omega,
+                                   std::array<double, 3> centre) {
+  if (material < 0 || material >= kMaxMaterials)
+    throw ConfigError(fmt("solver: material {}; allowed: 0 … {}", material, kMaxMaterials - 1));
+  bool moving = false;
+  for (int a = 0; a < 3; ++a) {
+    walls_.u[material][a] = float(u[a]);
+    walls_.omega[material][a] = float(omega[a]);
+    walls_.centre[material][a] = float(centre[a]);
+    moving = moving || u[a] != 0.0 || omega[a] != 0.0;
+  }
+  walls_.moving[material] = moving;
+}
+
+template <class L, class B>
+void Solver<L, B>::set_inflow_profile(int face, const std::function<std::array<double, 3>(int, int, int)>& profile) {
+  if (face < 0 || face > 5 || cfg_.faces[face] != FaceKind::Inflow)
+    throw ConfigError(fmt("solver: inflow profile on face {}, which is not an Inflow face", face));
+  std::vector<float> host(std::size_t(3 * face_cells_), 0.0f);
+  if (has_profile_) face_profile_.copy_to_host(host.data(), Index(host.size()));
+  const Grid& g = grid_;
+  const int a = face / 2;
+  const int fixed = (face & 1) ? (a == 0 ? g.nx : (a == 1 ? g.ny : g.nz)) - 1 : 0;
+  const int n1 = a == 0 ? g.ny : g.nx, n2 = a == 2 ? g.ny : g.nz;
+  for (int v = 0; v < n2; ++v)
+    for (int u = 0; u < n1; ++u) {
+      int i = u, j = v, k = fixed;
+      if (a == 0) i = fixed, j = u, k = v;
+      if (a == 1) i = u, j = fixed, k = v;
+      const auto p = profile(i, j, k);
+      const Index idx = face_offset_[face] + u + Index(n1) * v;
+      for (int c = 0; c < 3; ++c) host[std::size_t(3 * idx + c)] = float(p[c]);
+    }
+  if (!has_profile_) face_profile_ = core::Buffer<float, B>(3 * face_cells_);
+  face_profile_.copy_from_host(host.data(), Index(host.size()));
+  has_profile_ = true;
+}
+
+template <class L, class B>
+void Solver<L, B>::initialize_uniform(double rho, std::array<double, 3> u) {
+  initialize([&](int, int, int, double& r, std::array<double, 3>& v) { r = rho, v = u; });
+}
+
+template <class L, class B>
+void Solver<L, B>::initialize(const std::function<void(int, int, int, double&, std::array<double, 3>&)>& field) {
+  const Grid& g = grid_;
+  std::vector<float> host(std::size_t(L::Q) * std::size_t(g.n_cells));
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        double rho = 1.0;
+        std::array<double, 3> u{0, 0, 0};
+        if (flag_type(flags_host_[std::size_t(g.linear(i, j, k))]) != kSolid) field(i, j, k, rho, u);
+        float fs[L::Q];
+        equilibrium<L>(float(rho - 1.0), float(u[0]), float(u[1]), float(u[2]), fs);
+        // stored as if the previous step had been odd: step 0 is even
+        write_cell<L, true>(host.data(), g, i, j, k, fs);
+      }
+  f_.copy_from_host(host.data(), Index(host.size()));
+  steps_ = 0;
+}
+
+template <class L, class B>
+void Solver<L, B>::set_uniform_force(std::array<double, 3> force_density) {
+  for (int a = 0; a < 3; ++a) uniform_force_[a] = float(force_density[a]);
+}
+
+template <class L, class B>
+void Solver<L, B>::set_sparse_forces(std::vector<Index> cells, std::vector<std::array<float, 3>> forces) {
+  if (cells.size() != forces.size())
+    throw ConfigError(fmt("solver: {} force cells but {} force vectors", cells.size(), forces.size()));
+  // sort by cell and merge duplicates (the spreading of several points may reach the same cell)
+  std::vector<std::size_t> order(cells.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cells[a] < cells[b]; });
+  std::vector<Index> c;
+  std::vector<float> v;
+  for (std::size_t o : order) {
+    if (cells[o] < 0 || cells[o] >= grid_.n_cells)
+      throw ConfigError(fmt("solver: sparse force at cell {} outside 0 … {}", cells[o], grid_.n_cells - 1));
+    if (!c.empty() && c.back() == cells[o]) {
+      for (int a = 0; a < 3; ++a) v[v.size() - 3 + a] += forces[o][a];
+    } else {
+      c.push_back(cells[o]);
+      for (int a = 0; a < 3; ++a) v.push_back(forces[o][a]);
+    }
+  }
+  for (Index old : forced_host_) flags_host_[std::size_t(old)] &= Flag(~kForced);
+  for (Index n : c)
+    if (flag_type(flags_host_[std::size_t(n)]) != kSolid) flags_host_[std::size_t(n)] |= kForced;
+  // only the changed bytes travel: old and new forced cells, applied by a sparse kernel
+  std::vector<Index> changed(forced_host_);
+  changed.insert(changed.end(), c.begin(), c.end());
+  std::vector<Flag> values(changed.size());
+  for (std::size_t m = 0; m < changed.size(); ++m) values[m] = flags_host_[std::size_t(changed[m])];
+  const Index n_changed = Index(changed.size());
+  core::Buffer<Index, B> dev_cells(n_changed);
+  core::Buffer<Flag, B> dev_values(n_changed);
+  dev_cells.copy_from_host(changed.data(), n_changed);
+  dev_values.copy_from_host(values.data(), n_changed);
+  core::for_each_index(B{}, n_changed, FlagUpdate{flags_.data(), dev_cells.data(), dev_values.data()});
+  forced_host_ = c;
+  forced_count_ = Index(c.size());
+  if (forced_cells_.size() < forced_count_) {
+    forced_cells_ = core::Buffer<Index, B>(forced_count_);
+    forced_values_ = core::Buffer<float, B>(3 * forced_count_);
+  }
+  forced_cells_.copy_from_host(c.data(), forced_count_);
+  forced_values_.copy_from_host(v.data(), 3 * forced_count_);
+}
+
+template <class L, class B>
+void Solver<L, B>::set_far_field(double rho, std::array<double, 3> u) {
+  cfg_.rho_inf = rho;
+  cfg_.u_inf = u;
+}
+
+template <class L, class B>
+void Solver<L, B>::step() {
+  if (!geometry_committed_) commit_geometry();
+  const bool odd = (steps_ % 2) == 1;
+  const CollisionParams p = collision_params();
+  const OpenFaces open = open_faces();
+  const Grid g = grid_;
+  float* f = f_.data();
+  const Flag* flags = flags_.data();
+  const B backend{};
+
+  if (face_entry_count_ > 0) {
+    const Index* entries = face_entries_.data();
+    auto pre = [&]<bool Odd>() {
+      FacePrepass<L, Odd> k{f, flags, entries, g, walls_, open, {p.force[0], p.force[1], p.force[2]}};
+      core::for_each_index(backend, face_entry_count_, k);
+    };
+    if (odd) pre.template operator()<true>();
+    else pre.template operator()<false>();
+  }
+
+  const SparseForces sparse{forced_cells_.data(), forced_values_.data(), forced_count_};
+  const Sponge sp = sponge();
+  const Index* special = special_.data();
+  const Index* forced = forced_cells_.data();
+  const Index n_special = special_count_, n_forced = forced_count_;
+  dispatch(odd, [&]<class Op, bool Les, bool Odd>() {
+    core::Box3 box;
+    const int n[3] = {g.nx, g.ny, g.nz};
+    for (int a = 0; a < 3; ++a) {
+      box.lo[a] = n[a] > 1 ? 1 : 0;
+      box.hi[a] = n[a] > 1 ? n[a] - 1 : 1;
+    }
+    core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd>{f, flags, g, p});
+    core::for_each_index(backend, n_special,
+                         SpecialStep<L, Op, Les, Odd>{f, flags, special, false, g, p, walls_, open, sp, sparse});
+    core::for_each_index(backend, n_forced,
+                         SpecialStep<L, Op, Les, Odd>{f, flags, forced, true, g, p, walls_, open, sp, sparse});
+  });
+  ++steps_;
+  if (cfg_.watchdog_every > 0 && steps_ % cfg_.watchdog_every == 0) check_health();
+}
+
+template <class L, class B>
+std::vector<Macro> Solver<L, B>::macroscopic(const std::vector<Index>& cells) const {
+  const Index count = Index(cells.size());
+  std::vector<Macro> out(cells.size());
+  if (count == 0) return out;
+  core::Buffer<Index, B> dev_cells(count);
+  dev_cells.copy_from_host(cells.data(), count);
+  core::Buffer<float, B> dev_out(4 * count);
+  const bool odd = (steps_ % 2) == 1;
+  auto run = [&]<bool Odd>() {
+    MacroKernel<L, Odd> k{f_.data(), flags_.data(), dev_cells.data(), dev_out.data(), grid_, walls_,
+                          {uniform_force_[0], uniform_force_[1], uniform_force_[2]}};
+    core::for_each_index(B{}, count, k);
+  };
+  if (odd) run.template operator()<true>();
+  else run.template operator()<false>();
+  std::vector<float> host(std::size_t(4 * count));
+  dev_out.copy_to_host(host.data(), 4 * count);
+  for (std::size_t m = 0; m < out.size(); ++m) out[m] = {host[4 * m], host[4 * m + 1], host[4 * m + 2], host[4 * m + 3]};
+  return out;
+}
+
+template <class L, class B>
+std::vector<Macro> Solver<L, B>::macroscopic_field() const {
+  const Index count = grid_.n_cells;
+  core::Buffer<float, B> dev_out(4 * count);
+  const bool odd = (steps_ % 2) == 1;
+  auto run = [&]<bool Odd>() {
+    MacroKernel<L, Odd> k{f_.data(), flags_.data(), nullptr, dev_out.data(), grid_, walls_,
+                          {uniform_force_[0], uniform_force_[1], uniform_force_[2]}};
+    core::for_each_index(B{}, count, k);
+  };
+  if (odd) run.template operator()<true>();
+  else run.template operator()<false>();
+  std::vector<Macro> out(static_cast<std::size_t>(count));
+  dev_out.copy_to_host(reinterpret_cast<float*>(out.data()), 4 * count);
+  return out;
+}
+
+template <class L, class B>
+std::vector<Macro> Solver<L, B>::sample(const std::vector<std::array<double, 3>>& points) const {
+  const Grid& g = grid_;
+  std::vector<Index> cells;
+  std::vector<std::array<double, 3>> frac;
+  cells.reserve(points.size() * 8);
+  for (const auto& p : points) {
+    std::array<double, 3> t{};
+    int base[3];
+    const int n[3] = {g.nx, g.ny, g.nz};
+    for (int a = 0; a < 3; ++a) {
+      if (!(p[a] >= 0.0 && p[a] <= n[a] - 1))
+        throw ConfigError(fmt("sample point ({}, {}, {}) outside the lattice 0 … ({}, {}, {})", p[0], p[1], p[2],
+                              g.nx - 1, g.ny - 1, g.nz - 1));
+      base[a] = std::min(int(std::floor(p[a])), std::max(n[a] - 2, 0));
+      t[a] = n[a] > 1 ? p[a] - base[a] : 0.0;
+    }
+    frac.push_back(t);
+    for (int c = 0; c < 8; ++c) {
+      const int i = std::min(base[0] + (c & 1), g.nx - 1), j = std::min(base[1] + ((c >> 1) & 1), g.ny - 1),
+                k = std::min(base[2] + ((c >> 2) & 1), g.nz - 1);
+      cells.push_back(g.linear(i, j, k));
+    }
+  }
+  const auto m = macroscopic(cells);
+  std::vector<Macro> out(points.size());
+  for (std::size_t s = 0; s < points.size(); ++s) {
+    double acc[4] = {0, 0, 0, 0};
+    for (int c = 0; c < 8; ++c) {
+      const double w = ((c & 1) ? frac[s][0] : 1 - frac[s][0]) * (((c >> 1) & 1) ? frac[s][1] : 1 - frac[s][1]) *
+                       (((c >> 2) & 1) ? frac[s][2] : 1 - frac[s][2]);
+      const Macro& v = m[8 * s + c];
+      acc[0] += w * v.rho, acc[1] += w * v.ux, acc[2] += w * v.uy, acc[3] += w * v.uz;
+    }
+    out[s] = {float(acc[0]), float(acc[1]), float(acc[2]), float(acc[3])};
+  }
+  return out;
+}
+
+template <class L, class B>
+std::vector<Macro> Solver<L, B>::slice(int axis, int index) const {
+  const Grid& g = grid_;
+  const int n[3] = {g.nx, g.ny, g.nz};
+  if (axis < 0 || axis > 2 || index < 0 || index >= n[axis])
+    throw ConfigError(fmt("slice: axis {} index {}; allowed: axis 0…2, index 0…{}", axis, index,
+                          axis >= 0 && axis <= 2 ? n[axis] - 1 : 0));
+  const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
+  std::vector<Index> cells;
+  cells.reserve(std::size_t(n[a1]) * n[a2]);
+  for (int v = 0; v < n[a2]; ++v)
+    for (int u = 0; u < n[a1]; ++u) {
+      int x[3];
+      x[axis] = index, x[a1] = u, x[a2] = v;
+      cells.push_back(g.linear(x[0], x[1], x[2]));
+    }
+  return macroscopic(cells);
+}
+
+template <class L, class B>
+BodyLoads Solver<L, B>::body_loads(int material, std::array<double, 3> reference) const {
+  BodyLoads out;
+  if (steps_ == 0 || near_solid_count_ == 0) return out;
+  const bool last_odd = ((steps_ - 1) % 2) == 1;
+  auto run = [&]<bool LastOdd>() {
+    MomentumExchange<L, LastOdd> k{f_.data(), flags_.data(), near_solid_.data(), grid_, walls_, material,
+                                   {reference[0], reference[1], reference[2]}};
+    return core::reduce_sum6(B{}, near_solid_count_, k);
+  };
+  const core::Sum6 s = last_odd ? run.template operator()<true>() : run.template operator()<false>();
+  for (int a = 0; a < 3; ++a) out.force[a] = s.v[a], out.moment[a] = s.v[3 + a];
+  return out;
+}
+
+template <class L, class B>
+double Solver<L, B>::total_mass() const {
+  const bool odd = (steps_ % 2) == 1;
+  auto run = [&]<bool Odd>() {
+    return core::reduce_sum(B{}, grid_.n_cells, MassKernel<L, Odd>{f_.data(), flags_.data(), grid_, walls_});
+  };
+  return odd ? run.template operator()<true>() : run.template operator()<false>();
+}
+
+template <class L, class B>
+void Solver<L, B>::check_health() const {
+  const bool odd = (steps_ % 2) == 1;
+  auto run = [&]<bool Odd>() {
+    return core::reduce_max(B{}, grid_.n_cells, HealthKernel<L, Odd>{f_.data(), flags_.data(), grid_, walls_});
+  };
+  const double worst = odd ? run.template operator()<true>() : run.template operator()<false>();
+  const double band = std::min(1.0 - cfg_.watchdog_rho_min, cfg_.watchdog_rho_max - 1.0);
+  if (worst <= band) return;
+  // Rare path: find the first offending cell on the host and say where it is.
+  const auto field = macroscopic_field();
+  for (Index n = 0; n < grid_.n_cells; ++n) {
+    if (flag_type(flags_host_[std::size_t(n)]) == kSolid) continue;
+    const Macro& m = field[std::size_t(n)];
+    const bool bad = !std::isfinite(m.rho) || !std::isfinite(m.ux) || !std::isfinite(m.uy) || !std::isfinite(m.uz) ||
+                     m.rho < cfg_.watchdog_rho_min || m.rho > cfg_.watchdog_rho_max;
+    if (!bad) continue;
+    int i, j, k;
+    grid_.coords(n, i, j, k);
+    throw core::SimulationError(fmt(
+        "watchdog: step {}: cell ({}, {}, {}) has rho = {:.6g}, u = ({:.4g}, {:.4g}, {:.4g}) (lattice units); allowed "
+        "rho {} … {}, finite values. The flow went unstable: lower the lattice speed, refine the grid or raise the "
+        "LES constant.",
+        steps_, i, j, k, m.rho, m.ux, m.uy, m.uz, cfg_.watchdog_rho_min, cfg_.watchdog_rho_max));
+  }
+  throw core::SimulationError(fmt("watchdog: step {}: a population is not finite (max |drho| = {:.3g})", steps_, worst));
+}
+
+template <class L, class B>
+std::vector<float> Solver<L, B>::populations_host() const {
+  std::vector<float> host(std::size_t(f_.size()));
+  f_.copy_to_host(host.data(), f_.size());
+  return host;
+}
+
+template class Solver<D3Q19, core::Host>;
+template class Solver<D3Q27, core::Host>;
+#if defined(GYRO_OFFLOAD)
+template class Solver<D3Q19, core::Device>;
+template class Solver<D3Q27, core::Device>;
+#endif
+
+}  // namespace gyro::lbm

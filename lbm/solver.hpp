@@ -1,0 +1,150 @@
+#pragma once
+/// lbm/solver.hpp — the lattice-Boltzmann solver: owns populations and flags in the backend's
+/// memory, runs one step through the kernels of lbm/kernels.hpp, and reads results back.
+/// All quantities here are in lattice units (dx = dt = 1, ρ0 = 1); core::LatticeUnits converts.
+///
+/// Memory per cell: Q·4 B populations (one copy, in-place streaming) + 1 B flags. The bulk step
+/// moves Q·8 + 1 bytes per cell update (read and write every population once, read the flag).
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/backend.hpp"
+#include "lbm/flags.hpp"
+#include "lbm/kernels.hpp"
+
+namespace gyro::lbm {
+
+enum class CollisionKind { Bgk, Trt };
+
+struct SolverConfig {
+  core::Extent3 extent{16, 16, 16};
+  double tau = 0.6;  // molecular relaxation time, ν = (τ − ½)/3; must exceed ½
+  CollisionKind collision = CollisionKind::Trt;
+  double trt_lambda = 3.0 / 16.0;
+  double smagorinsky_c = 0.0;  // Smagorinsky constant C_s; 0 switches LES off
+  std::array<FaceKind, 6> faces{};  // x−, x+, y−, y+, z−, z+ (default periodic)
+  double rho_inf = 1.0;
+  std::array<double, 3> u_inf{0, 0, 0};
+  int sponge_cells = 0;         // sponge layer thickness in front of Outflow faces (0 = none)
+  double sponge_strength = 0.1;  // relaxation rate towards the far field at the face
+  int watchdog_every = 100;      // steps between health checks (0 = never)
+  double watchdog_rho_min = 0.7, watchdog_rho_max = 1.3;
+};
+
+/// Throws core::ConfigError naming the field and the allowed range.
+void validate(const SolverConfig& c);
+
+struct BodyLoads {
+  std::array<double, 3> force{0, 0, 0};   // on the body, lattice units
+  std::array<double, 3> moment{0, 0, 0};  // about the reference point
+};
+
+struct Macro {
+  float rho, ux, uy, uz;
+};
+
+template <class L, class B = core::DefaultBackend>
+class Solver {
+ public:
+  using Lattice = L;
+  using Backend = B;
+
+  explicit Solver(const SolverConfig& config);
+
+  const SolverConfig& config() const { return cfg_; }
+  const Grid& grid() const { return grid_; }
+  long step_count() const { return steps_; }
+
+  // --- geometry: edit host flags, then commit ---------------------------------------------------
+  /// Mark a cell solid with a material (0 = fixed wall, 1..7 bodies).
+  void set_solid(int i, int j, int k, int material = 0);
+  void set_fluid(int i, int j, int k);
+  bool is_solid(int i, int j, int k) const;
+  const std::vector<Flag>& host_flags() const { return flags_host_; }
+  /// Recompute derived flag bits (edges, open faces, near-solid, sponge), the special lists, and
+  /// upload flags. Must be called after geometry edits and before stepping.
+  void commit_geometry();
+  void set_wall_motion(int material, std::array<double, 3> u, std::array<double, 3> omega = {0, 0, 0},
+                       std::array<double, 3> centre = {0, 0, 0});
+  /// Velocity added to u∞ on an Inflow face, per face cell (i, j, k) (e.g. a parabolic profile).
+  void set_inflow_profile(int face, const std::function<std::array<double, 3>(int, int, int)>& profile);
+
+  // --- state ------------------------------------------------------------------------------------
+  void initialize_uniform(double rho, std::array<double, 3> u);
+  /// Equilibrium at every cell from a (ρ, u) field given per cell.
+  void initialize(const std::function<void(int, int, int, double&, std::array<double, 3>&)>& field);
+  void set_uniform_force(std::array<double, 3> force_density);
+  /// Sparse forces (lattice force density per cell). Replaces the previous list.
+  void set_sparse_forces(std::vector<Index> cells, std::vector<std::array<float, 3>> forces);
+  void set_far_field(double rho, std::array<double, 3> u);
+
+  /// One LBM step. Runs the watchdog every `watchdog_every` steps (throws core::SimulationError).
+  void step();
+  void run(long n_steps) {
+    for (long s = 0; s < n_steps; ++s) step();
+  }
+
+  // --- results ----------------------------------------------------------------------------------
+  /// ρ and u at the listed cells (pre-collision state of the next step).
+  std::vector<Macro> macroscopic(const std::vector<Index>& cells) const;
+  /// ρ and u at every cell (solid cells: ρ = 1, u = 0), x fastest.
+  std::vector<Macro> macroscopic_field() const;
+  /// Trilinear interpolation at points in lattice coordinates (cell centres at integers).
+  std::vector<Macro> sample(const std::vector<std::array<double, 3>>& points) const;
+  /// Plane normal to `axis` (0, 1, 2) at cell index `index`: (n_a × n_b) values, first in-plane axis fastest.
+  std::vector<Macro> slice(int axis, int index) const;
+  /// Force and moment on the solid cells of `material`, by momentum exchange over the last step
+  /// (Ladd 1994; Krüger et al., The Lattice Boltzmann Method, 2017, §11.4).
+  BodyLoads body_loads(int material, std::array<double, 3> reference = {0, 0, 0}) const;
+  /// Σρ over all non-solid cells.
+  double total_mass() const;
+  /// Watchdog now: throws core::SimulationError naming the step, the first bad cell and its state.
+  void check_health() const;
+  std::size_t special_cell_count() const { return std::size_t(special_count_); }
+  std::vector<float> populations_host() const;  // raw storage, for tests
+
+ private:
+  template <class Fn>
+  void dispatch(bool odd, Fn&& fn) const;
+  CollisionParams collision_params() const;
+  OpenFaces open_faces() const;
+  Sponge sponge() const;
+  void upload_walls() {}
+
+  SolverConfig cfg_;
+  Grid grid_;
+  long steps_ = 0;
+  std::array<float, 3> uniform_force_{0, 0, 0};
+  WallMotion walls_;
+
+  core::Buffer<float, B> f_;
+  core::Buffer<Flag, B> flags_;
+  std::vector<Flag> flags_host_;
+  core::Buffer<Index, B> special_;
+  Index special_count_ = 0;
+  core::Buffer<Index, B> near_solid_;
+  Index near_solid_count_ = 0;
+  std::vector<Index> forced_host_;
+  core::Buffer<Index, B> forced_cells_;
+  core::Buffer<float, B> forced_values_;
+  Index forced_count_ = 0;
+  core::Buffer<Index, B> face_entries_;
+  Index face_entry_count_ = 0;
+  core::Buffer<float, B> face_state_;
+  core::Buffer<float, B> face_profile_;
+  bool has_profile_ = false;
+  std::array<Index, 6> face_offset_{};
+  Index face_cells_ = 0;
+  bool geometry_committed_ = false;
+};
+
+extern template class Solver<D3Q19, core::Host>;
+extern template class Solver<D3Q27, core::Host>;
+#if defined(GYRO_OFFLOAD)
+extern template class Solver<D3Q19, core::Device>;
+extern template class Solver<D3Q27, core::Device>;
+#endif
+
+}  // namespace gyro::lbm

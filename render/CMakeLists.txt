@@ -1,0 +1,2 @@
+add_library(gyro_render module.cpp)
+target_link_libraries(gyro_render PUBLIC gyro_core)

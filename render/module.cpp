@@ -1,0 +1,5 @@
+#include "render/module.hpp"
+
+namespace gyro::render {
+const char* module_name() { return "render"; }
+}  // namespace gyro::render

@@ -1,0 +1,6 @@
+add_library(gyro_scenarios params.cpp validation_cases.cpp bench.cpp run_output.cpp)
+target_link_libraries(gyro_scenarios PUBLIC gyro_lbm gyro_actuator gyro_dynamics gyro_render
+                                            tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+add_executable(gyrosim main.cpp)
+target_link_libraries(gyrosim PRIVATE gyro_scenarios CLI11::CLI11)
+set_target_properties(gyrosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

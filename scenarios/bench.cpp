@@ -1,0 +1,113 @@
+#include "scenarios/bench.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "core/backend.hpp"
+#include "core/format.hpp"
+#include "core/log.hpp"
+#include "lbm/solver.hpp"
+
+namespace gyro::scenarios {
+
+using Clock = std::chrono::steady_clock;
+
+double measure_copy_bandwidth_gb_s(int threads) {
+  omp_set_num_threads(threads);
+  const core::Index n = core::Index(64) << 20;  // 64 Mi floats = 256 MiB per array
+  core::Buffer<float, core::Host> a(n), b(n);
+  float* pa = a.data();
+  float* pb = b.data();
+#pragma omp parallel for schedule(static)
+  for (core::Index i = 0; i < n; ++i) pa[i] = 1.0f, pb[i] = 0.0f;
+  double best = 1e30;
+  for (int r = 0; r < 5; ++r) {
+    const auto t0 = Clock::now();
+#pragma omp parallel for simd schedule(static)
+    for (core::Index i = 0; i < n; ++i) pb[i] = pa[i];
+    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  if (pb[n / 2] != 1.0f) std::abort();  // keeps the copy observable
+  return 2.0 * double(n) * sizeof(float) / best * 1e-9;
+}
+
+namespace {
+
+template <class L>
+BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds) {
+  omp_set_num_threads(threads);
+  lbm::SolverConfig cfg;
+  cfg.extent = {size, size, size};
+  cfg.tau = 0.6;
+  cfg.collision = lbm::CollisionKind::Trt;
+  cfg.watchdog_every = 0;
+  lbm::Solver<L> s(cfg);
+  s.initialize_uniform(1.0, {0.05, 0.02, 0.01});
+  s.run(2);  // first touch, warm caches
+  long steps = 0;
+  const auto t0 = Clock::now();
+  double wall = 0;
+  while (wall < min_seconds || steps < 4) {
+    s.run(2);
+    steps += 2;
+    wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  s.check_health();
+  BenchRow r;
+  r.lattice = L::name;
+  r.cells = long(s.grid().n_cells);
+  r.threads = threads;
+  r.steps = steps;
+  r.mlups = double(r.cells) * double(steps) / wall * 1e-6;
+  r.bytes_per_cell = double(L::Q) * 2.0 * sizeof(float) + 1.0;
+  r.bandwidth_gb_s = bandwidth;
+  r.fraction_of_limit = r.mlups * 1e6 / (bandwidth * 1e9 / r.bytes_per_cell);
+  r.special_fraction = double(s.special_cell_count()) / double(r.cells);
+  return r;
+}
+
+}  // namespace
+
+std::vector<BenchRow> run_bench(const BenchOptions& o) {
+  std::map<int, double> bandwidth;
+  for (int t : o.threads) {
+    bandwidth[t] = measure_copy_bandwidth_gb_s(t);
+    core::log_info("bench: copy bandwidth with {} thread(s): {:.1f} GB/s", t, bandwidth[t]);
+  }
+  std::vector<BenchRow> rows;
+  for (const auto& lattice : o.lattices)
+    for (int size : o.sizes)
+      for (int t : o.threads) {
+        const BenchRow r = lattice == "D3Q27" ? bench_one<lbm::D3Q27>(size, t, bandwidth[t], o.min_seconds)
+                                              : bench_one<lbm::D3Q19>(size, t, bandwidth[t], o.min_seconds);
+        core::log_info("bench: {} {}^3 {} thread(s): {:.1f} MLUPS, {:.0f}% of the bandwidth limit", r.lattice, size,
+                       t, r.mlups, 100 * r.fraction_of_limit);
+        rows.push_back(r);
+      }
+  return rows;
+}
+
+std::string format_bench(const std::vector<BenchRow>& rows, bool json) {
+  if (json) {
+    nlohmann::json j;
+    j["rows"] = nlohmann::json::array();
+    for (const auto& r : rows)
+      j["rows"].push_back({{"lattice", r.lattice}, {"cells", r.cells}, {"threads", r.threads}, {"mlups", r.mlups},
+                           {"bytes_per_cell", r.bytes_per_cell}, {"bandwidth_gb_s", r.bandwidth_gb_s},
+                           {"fraction_of_limit", r.fraction_of_limit}, {"steps", r.steps},
+                           {"special_fraction", r.special_fraction}});
+    return j.dump(2) + "\n";
+  }
+  std::string s = "lattice   cells       threads  MLUPS    B/cell  copy GB/s  limit MLUPS  fraction  special\n";
+  for (const auto& r : rows)
+    s += core::fmt("{:<9} {:<11} {:<8} {:<8.1f} {:<7.0f} {:<10.1f} {:<12.1f} {:<9.2f} {:.3f}\n", r.lattice, r.cells,
+                   r.threads, r.mlups, r.bytes_per_cell, r.bandwidth_gb_s, r.bandwidth_gb_s * 1e3 / r.bytes_per_cell,
+                   r.fraction_of_limit, r.special_fraction);
+  return s;
+}
+
+}  // namespace gyro::scenarios

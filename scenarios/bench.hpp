@@ -1,0 +1,37 @@
+#pragma once
+/// scenarios/bench.hpp — `gyrosim bench`: memory bandwidth and LBM throughput measured in one run,
+/// so every MLUPS figure is reported as a fraction of this machine's limit (DESIGN.md §4).
+#include <string>
+#include <vector>
+
+namespace gyro::scenarios {
+
+struct BenchOptions {
+  std::vector<std::string> lattices{"D3Q19", "D3Q27"};
+  std::vector<int> sizes{64, 128, 256};
+  std::vector<int> threads{1, 2};
+  double min_seconds = 1.0;  // time each case for at least this long
+  bool json = false;
+};
+
+struct BenchRow {
+  std::string lattice;
+  long cells;
+  int threads;
+  double mlups;
+  double bytes_per_cell;
+  double bandwidth_gb_s;     // STREAM-like copy with the same thread count
+  double fraction_of_limit;  // mlups / (bandwidth / bytes_per_cell)
+  long steps;
+  double special_fraction;   // share of cells on the general (non-vectorized) path
+};
+
+/// STREAM "copy" b[i] = a[i] on `threads` threads over 2 × 256 MiB; bytes counted as STREAM does
+/// (read + write, 8 B per float element). Best of 5.
+double measure_copy_bandwidth_gb_s(int threads);
+
+std::vector<BenchRow> run_bench(const BenchOptions& options);
+/// Human-readable table or JSON (one object with "rows"), as options.json says.
+std::string format_bench(const std::vector<BenchRow>& rows, bool json);
+
+}  // namespace gyro::scenarios

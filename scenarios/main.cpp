@@ -1,0 +1,124 @@
+/// gyrosim — command line. `gyrosim run FILE --out DIR`, `gyrosim bench`, `gyrosim cases`.
+#include <CLI/CLI.hpp>
+#include <omp.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "core/log.hpp"
+#include "scenarios/bench.hpp"
+#include "scenarios/params.hpp"
+#include "scenarios/run_output.hpp"
+#include "scenarios/validation_cases.hpp"
+
+namespace {
+
+using namespace gyro;
+
+int run_command(const std::string& file, const std::string& out_dir, const std::vector<std::string>& sets,
+                bool overwrite) {
+  toml::table scenario = scenarios::load_toml(file);
+  for (const auto& s : sets) scenarios::apply_override(scenario, s);
+  if (!scenario.get("case"))
+    throw core::ConfigError(file + ": no 'case' key. This version runs the validation cases "
+                                   "(scenarios/validation/*.toml); flight scenarios arrive with the takeoff study.");
+  const std::string dir = out_dir.empty() ? "runs/" + std::filesystem::path(file).stem().string() : out_dir;
+  scenarios::RunOutput output(dir, overwrite);
+  core::log_info("gyrosim run {} -> {} ({} OpenMP threads)", file, dir, omp_get_max_threads());
+  nlohmann::json result = scenarios::run_validation_case(scenario, file);
+  std::ostringstream resolved;
+  resolved << "# resolved scenario: " << file << " with every default that was used\n" << scenario << "\n";
+  output.write_atomic("scenario.resolved.toml", resolved.str());
+  result["scenario_file"] = file;
+  result["threads"] = omp_get_max_threads();
+  output.write_atomic("result.json", result.dump(2) + "\n");
+  for (const auto& [name, m] : result["metrics"].items())
+    core::log_info("  {:<28} error {:<12.6g} tolerance {:<8.3g} {}", name, m.value("error", m["measured"].get<double>()),
+                   m.value("tolerance", 0.0), m["passed"].get<bool>() ? "ok" : "FAILED");
+  const bool passed = result.value("passed", false);
+  core::log_info("{}: {} ({:.1f} s, {:.1f} MLUPS); wrote {}/result.json", result["case"].get<std::string>(),
+                 passed ? "passed" : "FAILED", result.value("wall_time_s", 0.0), result.value("mlups", 0.0), dir);
+  return passed ? 0 : 1;
+}
+
+std::vector<int> parse_ints(const std::string& s) {
+  std::vector<int> v;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) v.push_back(std::stoi(item));
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"gyrosim — lattice-Boltzmann flight simulator for rotorcraft near the ground"};
+  app.require_subcommand(1);
+  bool quiet = false;
+  app.add_flag("-q,--quiet", quiet, "only errors");
+
+  auto* run = app.add_subcommand("run", "run a scenario file (validation cases now; flight scenarios later)");
+  std::string file, out_dir;
+  std::vector<std::string> sets;
+  bool overwrite = false;
+  run->add_option("file", file, "scenario file (TOML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--out", out_dir, "output folder (default runs/<scenario name>)");
+  run->add_option("--set", sets, "override a key: --set params.n=128 (repeatable)");
+  run->add_flag("--overwrite", overwrite, "replace a finished result in the output folder");
+
+  auto* bench = app.add_subcommand("bench", "memory bandwidth and LBM MLUPS, measured in one run");
+  scenarios::BenchOptions bo;
+  std::string sizes = "64,128,256", threads = "1,2", lattices = "D3Q19,D3Q27", bench_out;
+  bench->add_option("--sizes", sizes, "cube edge lengths, comma separated");
+  bench->add_option("--threads", threads, "thread counts, comma separated");
+  bench->add_option("--lattices", lattices, "D3Q19,D3Q27");
+  bench->add_option("--min-seconds", bo.min_seconds, "time per case");
+  bench->add_option("--output", bench_out, "also write the JSON to this file");
+  bench->add_flag("--json", bo.json, "machine-readable output");
+
+  auto* cases = app.add_subcommand("cases", "list the validation cases");
+
+  CLI11_PARSE(app, argc, argv);
+  if (quiet) core::set_log_level(core::LogLevel::Quiet);
+  try {
+    if (*run) return run_command(file, out_dir, sets, overwrite);
+    if (*bench) {
+      bo.sizes = parse_ints(sizes);
+      bo.threads = parse_ints(threads);
+      bo.lattices.clear();
+      std::stringstream ss(lattices);
+      std::string item;
+      while (std::getline(ss, item, ',')) {
+        if (item != "D3Q19" && item != "D3Q27") throw core::ConfigError("bench: --lattices " + item + "; allowed: D3Q19, D3Q27");
+        bo.lattices.push_back(item);
+      }
+      for (int s : bo.sizes)
+        if (s < 8 || s > 512) throw core::ConfigError(core::fmt("bench: --sizes {}; allowed: 8 … 512", s));
+      for (int t : bo.threads)
+        if (t < 1 || t > 1024) throw core::ConfigError(core::fmt("bench: --threads {}; allowed: 1 … 1024", t));
+      const auto rows = scenarios::run_bench(bo);
+      std::cout << scenarios::format_bench(rows, bo.json);
+      if (!bench_out.empty()) {
+        std::ofstream f(bench_out);
+        f << scenarios::format_bench(rows, true);
+      }
+      return 0;
+    }
+    if (*cases) {
+      for (const char* const* n = scenarios::validation_case_names(); *n; ++n) std::cout << *n << "\n";
+      return 0;
+    }
+  } catch (const core::ConfigError& e) {
+    std::fprintf(stderr, "gyrosim: error: %s\n", e.what());
+    return 2;
+  } catch (const core::SimulationError& e) {
+    std::fprintf(stderr, "gyrosim: simulation stopped: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# gyro_test(NAME LABEL SOURCES...): one GoogleTest executable, its tests registered with CTest.
+function(gyro_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE gyro_scenarios GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+gyro_test(core_test unit core/units_test.cpp core/atmosphere_test.cpp core/backend_test.cpp core/frames_test.cpp)
+gyro_test(lbm_test unit lbm/lattice_test.cpp lbm/streaming_test.cpp lbm/boundary_test.cpp lbm/bodies_test.cpp
+          lbm/sampling_test.cpp lbm/watchdog_test.cpp lbm/forcing_test.cpp)
+gyro_test(scenarios_test unit scenarios/params_test.cpp scenarios/cli_test.cpp)
+target_compile_definitions(scenarios_test PRIVATE GYRO_TEST_BAD_TOML="${PROJECT_SOURCE_DIR}/tests/scenarios/data/bad.toml")
+target_compile_definitions(scenarios_test PRIVATE GYROSIM_EXE="$<TARGET_FILE:gyrosim>"
+                                                  GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gyro_test(validation_test validation lbm/validation_test.cpp)
+target_compile_definitions(validation_test PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gyro_test(validation_slow_test slow lbm/validation_slow_test.cpp)
+target_compile_definitions(validation_slow_test PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,99 @@
+// tests/lbm/boundary_test.cpp ↔ lbm/kernels.hpp (bounce-back, open faces, sponge)
+#include <gtest/gtest.h>
+
+#include "lbm/solver.hpp"
+#include "test_support.hpp"
+
+using namespace gyro;
+using namespace gyro::lbm;
+
+// Half-way bounce-back with TRT (Λ = 3/16) puts the wall exactly mid-link: steady Couette flow is
+// linear with u = 0 at y = 0.5 and u = U at y = ny − 1.5 to round-off (Ginzburg et al. 2008).
+TEST(BounceBack, CouetteWallsSitMidLink) {
+  SolverConfig c;
+  c.extent = {1, 10, 1};
+  c.tau = 0.9;
+  Solver<D3Q19> s(c);
+  s.set_solid(0, 0, 0, 0);
+  s.set_solid(0, 9, 0, 2);
+  s.set_wall_motion(2, {0.04, 0, 0});
+  s.commit_geometry();
+  s.run(6000);  // diffusion time h²/ν = 64/0.133 ≈ 480 steps; 12 of them
+  for (int j = 1; j < 9; ++j) EXPECT_NEAR(s.macroscopic({j})[0].ux, 0.04 * (j - 0.5) / 8.0, 1e-6) << "j = " << j;
+}
+
+// A tangentially moving wall adds and removes equal momentum on paired links: mass is conserved
+// exactly in a closed box with a moving lid.
+TEST(BounceBack, MovingLidConservesMass) {
+  SolverConfig c;
+  c.extent = {10, 10, 6};
+  c.tau = 0.7;
+  Solver<D3Q19> s(c);
+  for (int k = 0; k < 6; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 10; ++i)
+        if (i == 0 || i == 9 || j == 0 || j == 9 || k == 0 || k == 5) s.set_solid(i, j, k, j == 9 ? 1 : 0);
+  s.set_wall_motion(1, {0.05, 0, 0});
+  s.commit_geometry();
+  const double m0 = s.total_mass();
+  s.run(2000);
+  EXPECT_NEAR(s.total_mass() / m0, 1.0, 1e-6);
+}
+
+// A rotating solid drives the fluid: the ω × r wall term gives the fluid next to a spinning cylinder
+// the wall's sense of rotation (tangential velocity positive for ω_z > 0 on the +x side).
+TEST(BounceBack, RotatingWallDragsFluidAlong) {
+  SolverConfig c;
+  c.extent = {24, 24, 1};
+  c.tau = 0.8;
+  Solver<D3Q19> s(c);
+  for (int j = 0; j < 24; ++j)
+    for (int i = 0; i < 24; ++i)
+      if ((i - 11.5) * (i - 11.5) + (j - 11.5) * (j - 11.5) <= 16.0) s.set_solid(i, j, 0, 3);
+  s.set_wall_motion(3, {0, 0, 0}, {0, 0, 0.01}, {11.5, 11.5, 0});
+  s.commit_geometry();
+  s.run(500);
+  EXPECT_GT(s.sample({{16.5, 11.5, 0}})[0].uy, 1e-3);
+  EXPECT_LT(s.sample({{6.5, 11.5, 0}})[0].uy, -1e-3);
+}
+
+// Open faces with no obstacle: inflow at u∞ (x−), outflow (x+), equilibrium far field elsewhere: the
+// uniform stream passes through unchanged.
+TEST(OpenFaces, UniformStreamPassesThrough) {
+  SolverConfig c;
+  c.extent = {20, 10, 8};
+  c.tau = 0.6;
+  c.faces = {FaceKind::Inflow, FaceKind::Outflow, FaceKind::Equilibrium,
+             FaceKind::Equilibrium, FaceKind::Equilibrium, FaceKind::Equilibrium};
+  c.u_inf = {0.06, 0.0, 0.01};
+  c.sponge_cells = 3;
+  Solver<D3Q19> s(c);
+  s.run(400);
+  for (const auto& m : s.macroscopic_field()) {
+    EXPECT_NEAR(m.ux, 0.06, 1e-5);
+    EXPECT_NEAR(m.uz, 0.01, 1e-5);
+    EXPECT_NEAR(m.rho, 1.0, 1e-5);
+  }
+}
+
+// A density pulse released in a box with open faces leaves it: the far field absorbs it, the mass
+// returns to that of the rest state, and nothing is reflected back to keep the pulse alive.
+TEST(OpenFaces, PressurePulseLeavesTheDomain) {
+  SolverConfig c;
+  c.extent = {24, 24, 24};
+  c.tau = 0.6;
+  c.faces = {FaceKind::Outflow, FaceKind::Outflow, FaceKind::Outflow,
+             FaceKind::Outflow, FaceKind::Outflow, FaceKind::Outflow};
+  c.sponge_cells = 4;
+  Solver<D3Q19> s(c);
+  s.initialize([](int i, int j, int k, double& rho, std::array<double, 3>& u) {
+    const double r2 = (i - 11.5) * (i - 11.5) + (j - 11.5) * (j - 11.5) + (k - 11.5) * (k - 11.5);
+    rho = 1.0 + 0.01 * std::exp(-r2 / 8.0);
+    u = {0, 0, 0};
+  });
+  const double excess0 = s.total_mass() - double(s.grid().n_cells);
+  s.run(600);
+  const double excess = s.total_mass() - double(s.grid().n_cells);
+  EXPECT_GT(excess0, 1.0);
+  EXPECT_LT(std::abs(excess), 0.02 * excess0);
+}

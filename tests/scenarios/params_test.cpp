@@ -1,0 +1,69 @@
+// tests/scenarios/params_test.cpp ↔ scenarios/params.hpp: bad input gets a message with the file,
+// the key and the allowed range.
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "scenarios/params.hpp"
+
+using namespace gyro;
+using namespace gyro::scenarios;
+
+namespace {
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const core::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(ParamReader, OutOfRangeNamesFileLineKeyAndRange) {
+  toml::table t = toml::parse("n = 5\nwidth = -4\n");
+  ParamReader p(t, "case.toml", "params.");
+  EXPECT_EQ(p.integer("n", 1, 1, 10), 5);
+  const auto m = error_of([&] { p.integer("width", 8, 4, 4096); });
+  EXPECT_NE(m.find("case.toml:2"), std::string::npos) << m;
+  EXPECT_NE(m.find("params.width"), std::string::npos) << m;
+  EXPECT_NE(m.find("4 … 4096"), std::string::npos) << m;
+}
+
+TEST(ParamReader, UnknownKeyIsRejectedWithTheAllowedKeys) {
+  toml::table t = toml::parse("tau = 0.7\ntua = 0.8\n");
+  ParamReader p(t, "x.toml", "");
+  p.number("tau", 0.6, 0.5, 2.0);
+  const auto m = error_of([&] { p.finish(); });
+  EXPECT_NE(m.find("'tua'"), std::string::npos) << m;
+  EXPECT_NE(m.find("allowed here: tau"), std::string::npos) << m;
+}
+
+TEST(ParamReader, DefaultsAreWrittenIntoTheResolvedTable) {
+  toml::table t;
+  ParamReader p(t, "x.toml", "");
+  EXPECT_DOUBLE_EQ(p.number("tau", 0.6, 0.5, 2.0), 0.6);
+  EXPECT_EQ(p.choice("lattice", "D3Q19", {"D3Q19", "D3Q27"}), "D3Q19");
+  EXPECT_DOUBLE_EQ(t["tau"].value_or(0.0), 0.6);
+  EXPECT_EQ(t["lattice"].value_or(std::string()), "D3Q19");
+  toml::table bad = toml::parse("lattice = \"D2Q9\"\n");
+  ParamReader q(bad, "y.toml", "");
+  EXPECT_NE(error_of([&] { q.choice("lattice", "D3Q19", {"D3Q19", "D3Q27"}); }).find("\"D3Q19\", \"D3Q27\""),
+            std::string::npos);
+}
+
+TEST(Overrides, DottedKeysAndTomlValues) {
+  toml::table t = toml::parse("[params]\nn = 4\n");
+  apply_override(t, "params.n=64");
+  apply_override(t, "lattice=D3Q27");
+  apply_override(t, "params.dir=[1.0, 0.0, 0.0]");
+  EXPECT_EQ(t["params"]["n"].value_or(0), 64);
+  EXPECT_EQ(t["lattice"].value_or(std::string()), "D3Q27");
+  EXPECT_TRUE(t["params"]["dir"].is_array());
+  EXPECT_THROW(apply_override(t, "novalue"), core::ConfigError);
+  EXPECT_THROW(apply_override(t, "params.n.x=1"), core::ConfigError);
+}
+
+TEST(LoadToml, ParseErrorNamesFileAndLine) {
+  const auto m = error_of([] { load_toml(GYRO_TEST_BAD_TOML); });
+  EXPECT_NE(m.find("bad.toml:2"), std::string::npos) << m;
+}
