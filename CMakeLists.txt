@@ -17,9 +17,9 @@ option(GYRO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(GYRO_BUILD_TESTS "Build the test suite" ON)
 option(GYRO_LBM_ONLY "Build only core + lbm + the benchmark (offload compile checks)" OFF)
 
+find_package(OpenMP REQUIRED)
 include(cmake/GyroOptions.cmake)
 
-find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 

@@ -18,11 +18,18 @@ if(GYRO_OFFLOAD)
   target_compile_definitions(gyro_options INTERFACE GYRO_OFFLOAD=1)
   separate_arguments(_gyro_off UNIX_COMMAND "${GYRO_OFFLOAD_FLAGS}")
   target_compile_options(gyro_options INTERFACE ${_gyro_off})
-  target_link_options(gyro_options INTERFACE ${_gyro_off})
+  # the offload link step needs the OpenMP flag itself, not only the runtime library
+  separate_arguments(_gyro_omp UNIX_COMMAND "${OpenMP_CXX_FLAGS}")
+  target_link_options(gyro_options INTERFACE ${_gyro_omp} ${_gyro_off})
 endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT GYRO_OFFLOAD)
   # With gcc-12-offload-nvptx/amdgcn installed, plain -fopenmp would also build every target region
   # for the GPUs; the host build wants host code only.
   target_compile_options(gyro_options INTERFACE -foffload=disable)
   target_link_options(gyro_options INTERFACE -foffload=disable)
+endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # clang reports `omp simd` loops it did not vectorize as warnings; the offload-host build is for
+  # correctness (GCC's release build is the one tuned and checked with -fopt-info-vec).
+  target_compile_options(gyro_options INTERFACE -Wno-pass-failed)
 endif()

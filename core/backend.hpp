@@ -129,31 +129,39 @@ double reduce_max(B, Index count, F f) {
   return m;
 }
 
-/// Six sums at once (a force and a moment), in double precision. f(n, out) adds into out[0..5].
+/// Six sums (a force and a moment), in double precision. f(n, out) adds into out[0..5].
 struct Sum6 {
   double v[6] = {0, 0, 0, 0, 0, 0};
 };
-template <class B, class F>
-Sum6 reduce_sum6(B, Index count, F f) {
-  double a = 0, b = 0, c = 0, d = 0, e = 0, g = 0;
-  if (count > 0) {
-    if constexpr (B::on_device) {
-#pragma omp target teams distribute parallel for reduction(+ : a, b, c, d, e, g) map(tofrom : a, b, c, d, e, g)
-      for (Index n = 0; n < count; ++n) {
-        double o[6] = {0, 0, 0, 0, 0, 0};
-        f(n, o);
-        a += o[0], b += o[1], c += o[2], d += o[3], e += o[4], g += o[5];
-      }
-    } else {
-#pragma omp parallel for schedule(static) reduction(+ : a, b, c, d, e, g)
-      for (Index n = 0; n < count; ++n) {
-        double o[6] = {0, 0, 0, 0, 0, 0};
-        f(n, o);
-        a += o[0], b += o[1], c += o[2], d += o[3], e += o[4], g += o[5];
-      }
-    }
+template <class F>
+struct Sum6Component {  // one component of a Sum6 functor, as a scalar reduction
+  F f;
+  int c;
+  double operator()(Index n) const {
+    double o[6] = {0, 0, 0, 0, 0, 0};
+    f(n, o);
+    return o[c];
   }
-  return Sum6{{a, b, c, d, e, g}};
+};
+template <class B, class F>
+Sum6 reduce_sum6(B b, Index count, F f) {
+  Sum6 out;
+  if (count <= 0) return out;
+  if constexpr (B::on_device) {
+    // One reduction variable per loop: GCC 12's nvptx target turns two double reductions in one
+    // loop into a 16-byte atomic compare-exchange that libgomp's nvptx runtime does not provide.
+    for (int c = 0; c < 6; ++c) out.v[c] = reduce_sum(b, count, Sum6Component<F>{f, c});
+  } else {
+    double a = 0, q = 0, c = 0, d = 0, e = 0, g = 0;
+#pragma omp parallel for schedule(static) reduction(+ : a, q, c, d, e, g)
+    for (Index n = 0; n < count; ++n) {
+      double o[6] = {0, 0, 0, 0, 0, 0};
+      f(n, o);
+      a += o[0], q += o[1], c += o[2], d += o[3], e += o[4], g += o[5];
+    }
+    out = Sum6{{a, q, c, d, e, g}};
+  }
+  return out;
 }
 
 /// Owning array in the memory space of backend B. Move-only. Host memory is 64-byte aligned.

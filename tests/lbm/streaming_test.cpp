@@ -76,3 +76,45 @@ TYPED_TEST(StepTest, BulkAndGeneralPathsAgree) {
   for (std::size_t q = 0; q < fa.size(); ++q) worst = std::max(worst, double(std::abs(fa[q] - fb[q])));
   EXPECT_LT(worst, 1e-6);
 }
+
+#if defined(GYRO_OFFLOAD)
+// Host and device agree (waLBerla-style equivalence test): the same case with walls, a moving
+// body, open faces, sponge, LES, uniform and sparse forces, through the host backend and the offload
+// backend. A missing map or update in the device path shows up as a mismatch.
+template <class L>
+void run_mixed_case(auto& s) {
+  const auto& g = s.grid();
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) s.set_solid(i, j, 0, 0);
+  for (int k = 3; k < 6; ++k)
+    for (int j = 4; j < 7; ++j) s.set_solid(6, j, k, 2);
+  s.set_wall_motion(2, {0.01, 0, 0}, {0, 0, 0.002}, {6, 5, 4});
+  s.commit_geometry();
+  s.initialize(test::random_field(0.03, 5));
+  s.set_uniform_force({1e-5, 0, -2e-6});
+  s.set_sparse_forces({g.linear(3, 3, 3), g.linear(10, 2, 6)}, {{1e-4f, 0, 0}, {0, -1e-4f, 2e-5f}});
+  s.run(30);
+}
+TEST(HostDevice, SameStepOnBothBackends) {
+  SolverConfig c;
+  c.extent = {14, 9, 8};
+  c.tau = 0.55;
+  c.smagorinsky_c = 0.15;
+  c.faces = {FaceKind::Inflow, FaceKind::Outflow, FaceKind::Periodic, FaceKind::Periodic,
+             FaceKind::Periodic, FaceKind::Equilibrium};
+  c.u_inf = {0.04, 0, 0};
+  c.sponge_cells = 3;
+  Solver<D3Q19, core::Host> h(c);
+  Solver<D3Q19, core::Device> d(c);
+  run_mixed_case<D3Q19>(h);
+  run_mixed_case<D3Q19>(d);
+  const auto fh = h.populations_host(), fd = d.populations_host();
+  ASSERT_EQ(fh.size(), fd.size());
+  double worst = 0;
+  for (std::size_t q = 0; q < fh.size(); ++q) worst = std::max(worst, double(std::abs(fh[q] - fd[q])));
+  EXPECT_LT(worst, 1e-6);
+  const auto lh = h.body_loads(2), ld = d.body_loads(2);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(lh.force[a], ld.force[a], 1e-6);
+  EXPECT_NEAR(h.total_mass(), d.total_mass(), 1e-6 * h.total_mass());
+}
+#endif
