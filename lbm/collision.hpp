@@ -31,6 +31,29 @@ struct CollisionParams {
   float force[3] = {0, 0, 0};  // uniform force density (frame acceleration, gravity-like drives)
 };
 
+/// c · v for a lattice direction c with components in {−1, 0, 1}. After the population loops are
+/// unrolled the components are constants and the branches fold away, leaving only the additions
+/// that matter: a product by 0.0f is not removable in IEEE arithmetic (NaN, signed zero), so writing
+/// cx * ux would cost a multiply and an add per zero component (about a third of the kernel's flops).
+inline float cdot(int cx, int cy, int cz, float x, float y, float z) {
+  float r = 0.0f;
+  bool has = false;
+  const int c[3] = {cx, cy, cz};
+  const float v[3] = {x, y, z};
+  for (int a = 0; a < 3; ++a) {
+    if (c[a] == 0) continue;
+    const float t = c[a] > 0 ? v[a] : -v[a];
+    r = has ? r + t : t;
+    has = true;
+  }
+  return r;
+}
+/// acc += c v for c in {−1, 0, 1}, folded the same way.
+inline void accumulate(float& acc, int c, float v) {
+  if (c > 0) acc += v;
+  if (c < 0) acc -= v;
+}
+
 /// Density deviation and momentum of shifted populations.
 template <class L>
 inline void moments(const float (&fs)[L::Q], float& drho, float& jx, float& jy, float& jz) {
@@ -38,9 +61,9 @@ inline void moments(const float (&fs)[L::Q], float& drho, float& jx, float& jy, 
   GYRO_UNROLL
   for (int i = 0; i < L::Q; ++i) {
     drho += fs[i];
-    jx += float(L::cx(i)) * fs[i];
-    jy += float(L::cy(i)) * fs[i];
-    jz += float(L::cz(i)) * fs[i];
+    accumulate(jx, L::cx(i), fs[i]);
+    accumulate(jy, L::cy(i), fs[i]);
+    accumulate(jz, L::cz(i), fs[i]);
   }
 }
 
@@ -51,13 +74,15 @@ inline void equilibrium(float drho, float ux, float uy, float uz, float (&feq)[L
   const float u2 = 1.5f * (ux * ux + uy * uy + uz * uz);
   GYRO_UNROLL
   for (int i = 0; i < L::Q; ++i) {
-    const float cu = float(L::cx(i)) * ux + float(L::cy(i)) * uy + float(L::cz(i)) * uz;
+    const float cu = cdot(L::cx(i), L::cy(i), L::cz(i), ux, uy, uz);
     feq[i] = L::w(i) * (drho + rho * (3.0f * cu + 4.5f * cu * cu - u2));
   }
 }
 
-/// Collide in place. fx, fy, fz: total force density on the cell (uniform + sparse). Returns nothing;
-/// the velocity used is the Guo-shifted one, u = (Σ c f + F/2)/ρ [Guo02 eq. 20].
+/// Collide in place. fx, fy, fz: total force density on the cell (uniform + sparse). The velocity
+/// used is the Guo-shifted one, u = (Σ c f + F/2)/ρ [Guo02 eq. 20]. The equilibrium is computed on
+/// the fly, pair by pair, and never held as an array: with 19–27 populations live, a second array
+/// would spill the vector registers (measured: 2000 spill moves in the D3Q19 kernel).
 template <class L, class Op, bool Les>
 inline void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, float fy, float fz) {
   float drho, jx, jy, jz;
@@ -65,20 +90,22 @@ inline void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, float
   const float rho = 1.0f + drho;
   const float inv_rho = 1.0f / rho;
   const float ux = (jx + 0.5f * fx) * inv_rho, uy = (jy + 0.5f * fy) * inv_rho, uz = (jz + 0.5f * fz) * inv_rho;
-  float feq[L::Q];
-  equilibrium<L>(drho, ux, uy, uz, feq);
+  const float u2 = 1.5f * (ux * ux + uy * uy + uz * uz);
 
   float omega = p.omega;
   if constexpr (Les) {
-    // |Π_neq| = sqrt(Π:Π), Π_ab = Σ c_a c_b (f − feq) [Hou96]
+    // Π_neq = Σ c c (f − feq) = Σ c c fs − δρ c_s² I − ρ u u: the second-order equilibrium carries
+    // exactly ρ c_s² I + ρ u u as its second moment, and the weight shift carries c_s² I [Hou96].
     float pxx = 0, pyy = 0, pzz = 0, pxy = 0, pxz = 0, pyz = 0;
     GYRO_UNROLL
     for (int i = 1; i < L::Q; ++i) {
-      const float d = fs[i] - feq[i];
-      const float cx = float(L::cx(i)), cy = float(L::cy(i)), cz = float(L::cz(i));
-      pxx += cx * cx * d, pyy += cy * cy * d, pzz += cz * cz * d;
-      pxy += cx * cy * d, pxz += cx * cz * d, pyz += cy * cz * d;
+      const int cx = L::cx(i), cy = L::cy(i), cz = L::cz(i);
+      accumulate(pxx, cx * cx, fs[i]), accumulate(pyy, cy * cy, fs[i]), accumulate(pzz, cz * cz, fs[i]);
+      accumulate(pxy, cx * cy, fs[i]), accumulate(pxz, cx * cz, fs[i]), accumulate(pyz, cy * cz, fs[i]);
     }
+    const float iso = drho * (1.0f / 3.0f);
+    pxx -= iso + rho * ux * ux, pyy -= iso + rho * uy * uy, pzz -= iso + rho * uz * uz;
+    pxy -= rho * ux * uy, pxz -= rho * ux * uz, pyz -= rho * uy * uz;
     const float q = std::sqrt(pxx * pxx + pyy * pyy + pzz * pzz + 2.0f * (pxy * pxy + pxz * pxz + pyz * pyz));
     const float tau0 = 1.0f / p.omega;
     omega = 2.0f / (tau0 + std::sqrt(tau0 * tau0 + p.les_k * q * inv_rho));  // [Hou96]
@@ -89,23 +116,25 @@ inline void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, float
     const float cf = 1.0f - 0.5f * omega;
     GYRO_UNROLL
     for (int i = 0; i < L::Q; ++i) {
-      const float cx = float(L::cx(i)), cy = float(L::cy(i)), cz = float(L::cz(i));
-      const float cu = cx * ux + cy * uy + cz * uz, cF = cx * fx + cy * fy + cz * fz;
+      const float cu = cdot(L::cx(i), L::cy(i), L::cz(i), ux, uy, uz);
+      const float cF = cdot(L::cx(i), L::cy(i), L::cz(i), fx, fy, fz);
+      const float feq = L::w(i) * (drho + rho * (3.0f * cu + 4.5f * cu * cu - u2));
       const float s = L::w(i) * (3.0f * (cF - uf) + 9.0f * cu * cF);  // [Guo02 eq. 20]
-      fs[i] += omega * (feq[i] - fs[i]) + cf * s;
+      fs[i] += omega * (feq - fs[i]) + cf * s;
     }
   } else {
     // TRT: ω+ acts on the even (symmetric) part, ω− on the odd part, with Λ fixed [Gin08].
     const float om_p = omega;
     const float om_m = 1.0f / (p.trt_lambda / (1.0f / om_p - 0.5f) + 0.5f);
     const float cf_p = 1.0f - 0.5f * om_p, cf_m = 1.0f - 0.5f * om_m;
-    fs[0] += om_p * (feq[0] - fs[0]) - cf_p * L::w(0) * 3.0f * uf;
+    const float feq0 = L::w(0) * (drho - rho * u2);
+    fs[0] += om_p * (feq0 - fs[0]) - cf_p * L::w(0) * 3.0f * uf;
     GYRO_UNROLL
     for (int i = 1; i < L::Q; i += 2) {
-      const float cx = float(L::cx(i)), cy = float(L::cy(i)), cz = float(L::cz(i));
-      const float cu = cx * ux + cy * uy + cz * uz, cF = cx * fx + cy * fy + cz * fz;
+      const float cu = cdot(L::cx(i), L::cy(i), L::cz(i), ux, uy, uz);
+      const float cF = cdot(L::cx(i), L::cy(i), L::cz(i), fx, fy, fz);
+      const float ep = L::w(i) * (drho + rho * (4.5f * cu * cu - u2)), em = L::w(i) * rho * 3.0f * cu;
       const float fp = 0.5f * (fs[i] + fs[i + 1]), fm = 0.5f * (fs[i] - fs[i + 1]);
-      const float ep = 0.5f * (feq[i] + feq[i + 1]), em = 0.5f * (feq[i] - feq[i + 1]);
       const float sp = L::w(i) * (9.0f * cu * cF - 3.0f * uf), sm = L::w(i) * 3.0f * cF;
       const float dp = om_p * (ep - fp) + cf_p * sp, dm = om_m * (em - fm) + cf_m * sm;
       fs[i] += dp + dm;

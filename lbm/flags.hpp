@@ -3,7 +3,7 @@
 ///   bits 0–1  type: fluid, solid (half-way bounce-back wall), open (domain-face far-field cell)
 ///   bit  2    near-solid: at least one neighbour is solid (bounce-back links to handle)
 ///   bit  3    forced: the cell is in the sparse force list this step
-///   bit  4    domain edge: the cell lies on the outer layer (its neighbours wrap periodically)
+///   bit  4    x edge: first or last cell of an x row (its x neighbours wrap periodically)
 ///   bits 5–7  material of a solid cell (0 = fixed wall, 1–7 bodies with their own motion/loads);
 ///             for a non-solid cell bit 5 marks the sponge layer
 /// A cell whose byte is 0 is plain interior fluid and takes the vectorized bulk path; every other

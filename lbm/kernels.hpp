@@ -177,10 +177,13 @@ inline void macroscopic(const float (&fs)[L::Q], const float* force, float& rho,
   ux = (jx + 0.5f * force[0]) / rho, uy = (jy + 0.5f * force[1]) / rho, uz = (jz + 0.5f * force[2]) / rho;
 }
 
-/// Plain interior fluid, vectorized on the host. Branch-free so that GCC vectorizes it: every cell
-/// of the interior box is loaded and collided, and cells with any flag bit set (solid or special)
-/// store back exactly what they loaded. That is safe because in esoteric pull no other cell touches
-/// those slots in this step; SpecialStep then updates those cells properly.
+/// Plain fluid, vectorized on the host. It runs over every row of the lattice but for the two end
+/// cells of each x row: along y and z the neighbour rows are found with periodic wrap once per row
+/// (offsets constant along the row), along x the neighbours are n ± 1 with no wrap, so every access
+/// is affine in i and GCC emits contiguous vector loads. The x-end cells are on the special list.
+/// Every cell of the box is loaded and collided; cells with any flag bit set (solid or special) are
+/// not stored (masked stores), and SpecialStep updates them. Loading their slots is harmless: in
+/// esoteric pull no other cell touches them in this step.
 template <class L, class Op, bool Les, bool Odd>
 struct BulkStep {
   float* f;
@@ -191,25 +194,28 @@ struct BulkStep {
   void operator()(int i, int j, int k) const {
     const Index N = g.n_cells;
     const Index n = g.linear(i, j, k);
-    const bool plain = flags[n] == 0;
-    float fs[L::Q], old[L::Q];
-    old[0] = f[n];
+    // row offsets for c_y = ±1 and c_z = ±1, with periodic wrap (0 for a dimension of size 1)
+    const Index yp = j == g.ny - 1 ? -Index(g.ny - 1) * g.oy : g.oy, ym = j == 0 ? Index(g.ny - 1) * g.oy : -g.oy;
+    const Index zp = k == g.nz - 1 ? -Index(g.nz - 1) * g.oz : g.oz, zm = k == 0 ? Index(g.nz - 1) * g.oz : -g.oz;
+    float fs[L::Q];
+    fs[0] = f[n];
     GYRO_UNROLL
     for (int q = 1; q < L::Q; q += 2) {
-      const Index np = n + L::cx(q) * g.ox + L::cy(q) * g.oy + L::cz(q) * g.oz;
-      old[q] = f[own_slot<Odd>(q) * N + n];
-      old[q + 1] = f[nb_slot<Odd>(q) * N + np];
+      const Index np = n + L::cx(q) * g.ox + (L::cy(q) > 0 ? yp : (L::cy(q) < 0 ? ym : 0)) +
+                       (L::cz(q) > 0 ? zp : (L::cz(q) < 0 ? zm : 0));
+      fs[q] = f[own_slot<Odd>(q) * N + n];
+      fs[q + 1] = f[nb_slot<Odd>(q) * N + np];
     }
-    GYRO_UNROLL
-    for (int q = 0; q < L::Q; ++q) fs[q] = old[q];
     collide<L, Op, Les>(fs, p, p.force[0], p.force[1], p.force[2]);
-    f[n] = plain ? fs[0] : old[0];
-    GYRO_UNROLL
-    for (int q = 1; q < L::Q; q += 2) {
-      const Index np = n + L::cx(q) * g.ox + L::cy(q) * g.oy + L::cz(q) * g.oz;
-      // a skipped cell puts each value back into the slot it came from
-      f[nb_slot<Odd>(q) * N + np] = plain ? fs[q] : old[q + 1];
-      f[own_slot<Odd>(q) * N + n] = plain ? fs[q + 1] : old[q];
+    if (flags[n] == 0) {  // becomes masked stores: a skipped cell's slots stay as they are
+      f[n] = fs[0];
+      GYRO_UNROLL
+      for (int q = 1; q < L::Q; q += 2) {
+        const Index np = n + L::cx(q) * g.ox + (L::cy(q) > 0 ? yp : (L::cy(q) < 0 ? ym : 0)) +
+                         (L::cz(q) > 0 ? zp : (L::cz(q) < 0 ? zm : 0));
+        f[nb_slot<Odd>(q) * N + np] = fs[q];
+        f[own_slot<Odd>(q) * N + n] = fs[q + 1];
+      }
     }
   }
 };

@@ -131,7 +131,7 @@ void Solver<L, B>::commit_geometry() {
         fl = kFluid;
         int dist = 1 << 30;
         for (int a = 0; a < 3; ++a) {
-          if (n[a] > 1 && (x[a] == 0 || x[a] == n[a] - 1)) fl |= kEdge;
+          if (a == 0 && n[a] > 1 && (x[a] == 0 || x[a] == n[a] - 1)) fl |= kEdge;  // x-row ends only
           if (open[2 * a] && x[a] == 0) fl = Flag((fl & ~kTypeMask) | kOpen);
           if (open[2 * a + 1] && x[a] == n[a] - 1) fl = Flag((fl & ~kTypeMask) | kOpen);
           if (cfg_.faces[2 * a] == FaceKind::Outflow) dist = std::min(dist, x[a]);
@@ -336,12 +336,8 @@ void Solver<L, B>::step() {
   const Index* forced = forced_cells_.data();
   const Index n_special = special_count_, n_forced = forced_count_;
   dispatch(odd, [&]<class Op, bool Les, bool Odd>() {
-    core::Box3 box;
-    const int n[3] = {g.nx, g.ny, g.nz};
-    for (int a = 0; a < 3; ++a) {
-      box.lo[a] = n[a] > 1 ? 1 : 0;
-      box.hi[a] = n[a] > 1 ? n[a] - 1 : 1;
-    }
+    // every row, without its two end cells (they wrap in x and take the special path)
+    const core::Box3 box{{g.nx > 1 ? 1 : 0, 0, 0}, {g.nx > 1 ? g.nx - 1 : 1, g.ny, g.nz}};
     core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd>{f, flags, g, p});
     core::for_each_index(backend, n_special,
                          SpecialStep<L, Op, Les, Odd>{f, flags, special, false, g, p, walls_, open, sp, sparse});

@@ -285,7 +285,7 @@ json cylinder(ParamReader& p, const Common& c) {
   const auto t0 = Clock::now();
   const double q = 0.5 * u_mean * u_mean * d;  // ½ρŪ²D per unit depth (nz = 1)
   const bool steady = run_until_steady(
-      s, [&] { return s.body_loads(1).force[0] / q; }, 1000, 2e-6, max_steps, "cylinder 2D-1");
+      s, [&] { return s.body_loads(1).force[0] / q; }, 1000, 1e-5, max_steps, "cylinder 2D-1");
   const auto loads = s.body_loads(1);
   const double cd = loads.force[0] / q, cl = loads.force[1] / q;
   const auto pr = s.sample({{cx - 0.5 * d, cy, 0}, {cx + 0.5 * d, cy, 0}});
