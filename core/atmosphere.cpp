@@ -8,11 +8,11 @@
 namespace gyro::core {
 
 namespace {
-constexpr double kT0 = 288.15;        // K, sea level
-constexpr double kP0 = 101325.0;      // Pa
-constexpr double kLapse = -0.0065;    // K/m, troposphere
-constexpr double kG0 = 9.80665;       // m/s^2
-constexpr double kR = 287.05287;      // J/(kg K), dry air
+constexpr double kT0 = 288.15;      // K, sea level
+constexpr double kP0 = 101325.0;    // Pa
+constexpr double kLapse = -0.0065;  // K/m, troposphere
+constexpr double kG0 = 9.80665;     // m/s^2
+constexpr double kR = 287.05287;    // J/(kg K), dry air
 constexpr double kGamma = 1.4;
 constexpr double kHTropopause = 11000.0;
 constexpr double kSutherlandC1 = 1.458e-6;  // kg/(m s K^0.5)

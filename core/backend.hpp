@@ -204,8 +204,9 @@ class Buffer {
   void copy_from_host(const T* src, Index count, Index offset = 0) {
     if (count <= 0) return;
     if constexpr (B::on_device) {
-      omp_target_memcpy(ptr_, const_cast<T*>(src), std::size_t(count) * sizeof(T), std::size_t(offset) * sizeof(T),
-                        0, omp_get_default_device(), omp_get_initial_device());
+      omp_target_memcpy(ptr_, const_cast<T*>(src), std::size_t(count) * sizeof(T),
+                        std::size_t(offset) * sizeof(T), 0, omp_get_default_device(),
+                        omp_get_initial_device());
     } else {
       std::memcpy(ptr_ + offset, src, std::size_t(count) * sizeof(T));
     }

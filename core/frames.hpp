@@ -13,7 +13,9 @@ using Mat3 = Eigen::Matrix3d;
 using Quat = Eigen::Quaterniond;
 
 /// Rotation about an axis by an angle (right hand), as a quaternion.
-inline Quat axis_angle(const Vec3& axis, double angle_rad) { return Quat(Eigen::AngleAxisd(angle_rad, axis.normalized())); }
+inline Quat axis_angle(const Vec3& axis, double angle_rad) {
+  return Quat(Eigen::AngleAxisd(angle_rad, axis.normalized()));
+}
 
 /// Body-to-world attitude from aerospace Euler angles (roll phi right wing down, pitch theta nose up,
 /// yaw psi nose right), expressed for the z-up body axes of this project.

@@ -34,8 +34,8 @@ std::string Progress::line(double done, long steps) const {
   const double frac = total_ > 0 ? std::min(1.0, done / total_) : 0.0;
   const double sps = wall > 0 ? steps / wall : 0.0;
   const double eta = frac > 0 ? wall * (1.0 - frac) / frac : 0.0;
-  return fmt::format("{} {:.4g}/{:.4g} ({:5.1f}%) {:.1f} steps/s {:.1f} MLUPS ETA {:.0f} s", label_, done, total_,
-                     100.0 * frac, sps, sps * cells_ * 1e-6, eta);
+  return fmt::format("{} {:.4g}/{:.4g} ({:5.1f}%) {:.1f} steps/s {:.1f} MLUPS ETA {:.0f} s", label_, done,
+                     total_, 100.0 * frac, sps, sps * cells_ * 1e-6, eta);
 }
 
 void Progress::update(double done, long steps) {

@@ -21,12 +21,12 @@ struct LatticeUnits {
   double to_lattice_viscosity(double nu_m2_s) const { return nu_m2_s * dt_s / (dx_m * dx_m); }
   double to_si_time(double steps) const { return steps * dt_s; }
   /// A force (N) in lattice units: rho0 dx^4 / dt^2 per unit.
-  double to_si_force(double f_lat) const { return f_lat * rho0_kg_m3 * dx_m * dx_m * dx_m * dx_m / (dt_s * dt_s); }
+  double to_si_force(double f_lat) const {
+    return f_lat * rho0_kg_m3 * dx_m * dx_m * dx_m * dx_m / (dt_s * dt_s);
+  }
   double to_lattice_force(double f_n) const { return f_n / to_si_force(1.0); }
   /// Force per unit volume (N/m^3) in lattice units, as Guo forcing takes it.
-  double to_lattice_force_density(double f_n_m3) const {
-    return f_n_m3 * dt_s * dt_s / (rho0_kg_m3 * dx_m);
-  }
+  double to_lattice_force_density(double f_n_m3) const { return f_n_m3 * dt_s * dt_s / (rho0_kg_m3 * dx_m); }
   /// Pressure difference (Pa) from a lattice density difference: dp = c_s^2 drho.
   double to_si_pressure(double drho_lat) const {
     return kLatticeCs2 * drho_lat * rho0_kg_m3 * dx_m * dx_m / (dt_s * dt_s);

@@ -51,7 +51,8 @@ long voxelize(S& solver, const std::function<bool(const Point3&)>& inside, int m
 
 template <class S, class Shape>
 long voxelize(S& solver, const Shape& shape, int material) {
-  return voxelize(solver, std::function<bool(const Point3&)>([&](const Point3& p) { return shape.contains(p); }),
+  return voxelize(solver,
+                  std::function<bool(const Point3&)>([&](const Point3& p) { return shape.contains(p); }),
                   material);
 }
 

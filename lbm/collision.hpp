@@ -25,10 +25,10 @@ struct Trt {
 
 /// Everything the collision needs, in lattice units; trivially copyable into kernels.
 struct CollisionParams {
-  float omega = 1.0f;        // 1/τ0, molecular viscosity ν = (τ0 − ½)/3
+  float omega = 1.0f;               // 1/τ0, molecular viscosity ν = (τ0 − ½)/3
   float trt_lambda = 3.0f / 16.0f;  // Λ = (τ+ − ½)(τ− − ½); 3/16 puts half-way walls mid-link
-  float les_k = 0.0f;        // 18√2 C_s², 0 without LES
-  float force[3] = {0, 0, 0};  // uniform force density (frame acceleration, gravity-like drives)
+  float les_k = 0.0f;               // 18√2 C_s², 0 without LES
+  float force[3] = {0, 0, 0};       // uniform force density (frame acceleration, gravity-like drives)
 };
 
 /// c · v for a lattice direction c with components in {−1, 0, 1}. After the population loops are
@@ -89,7 +89,8 @@ inline void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, float
   moments<L>(fs, drho, jx, jy, jz);
   const float rho = 1.0f + drho;
   const float inv_rho = 1.0f / rho;
-  const float ux = (jx + 0.5f * fx) * inv_rho, uy = (jy + 0.5f * fy) * inv_rho, uz = (jz + 0.5f * fz) * inv_rho;
+  const float ux = (jx + 0.5f * fx) * inv_rho, uy = (jy + 0.5f * fy) * inv_rho,
+              uz = (jz + 0.5f * fz) * inv_rho;
   const float u2 = 1.5f * (ux * ux + uy * uy + uz * uz);
 
   float omega = p.omega;

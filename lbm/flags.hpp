@@ -21,7 +21,7 @@ inline constexpr Flag kOpen = 0x02;
 inline constexpr Flag kNearSolid = 0x04;
 inline constexpr Flag kForced = 0x08;
 inline constexpr Flag kEdge = 0x10;
-inline constexpr Flag kSponge = 0x20;     // non-solid cells only: inside the sponge layer
+inline constexpr Flag kSponge = 0x20;  // non-solid cells only: inside the sponge layer
 inline constexpr int kMaterialShift = 5;
 inline constexpr int kMaxMaterials = 8;
 

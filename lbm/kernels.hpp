@@ -77,8 +77,8 @@ struct OpenFaces {
   int kind[6] = {0, 0, 0, 0, 0, 0};
   float rho_inf = 1.0f;
   float u_inf[3] = {0, 0, 0};
-  float* state = nullptr;           // 4 floats (ρ, ux, uy, uz) per face cell, written by FacePrepass
-  const float* profile = nullptr;   // optional 3 floats per face cell added to u∞ on inflow faces
+  float* state = nullptr;                // 4 floats (ρ, ux, uy, uz) per face cell, written by FacePrepass
+  const float* profile = nullptr;        // optional 3 floats per face cell added to u∞ on inflow faces
   Index offset[6] = {0, 0, 0, 0, 0, 0};  // start of each face's plane in state/profile (in cells)
   bool any = false;
 
@@ -97,8 +97,8 @@ struct OpenFaces {
 
 /// Absorbing layer in front of the Outflow faces: it damps what leaves so that it does not reflect.
 struct Sponge {
-  int thickness = 0;         // cells from an Outflow face
-  float strength = 0.0f;     // relaxation towards feq(ρ∞, u∞) at the face, ramped quadratically to 0
+  int thickness = 0;      // cells from an Outflow face
+  float strength = 0.0f;  // relaxation towards feq(ρ∞, u∞) at the face, ramped quadratically to 0
 };
 
 /// Sorted sparse force list: cell indices and force density (3 floats each), lattice units.
@@ -112,7 +112,10 @@ struct SparseForces {
     Index lo = 0, hi = count;
     while (lo < hi) {
       const Index mid = (lo + hi) / 2;
-      if (cells[mid] < n) lo = mid + 1; else hi = mid;
+      if (cells[mid] < n)
+        lo = mid + 1;
+      else
+        hi = mid;
     }
     if (lo < count && cells[lo] == n) {
       fx = force[3 * lo], fy = force[3 * lo + 1], fz = force[3 * lo + 2];
@@ -124,8 +127,8 @@ struct SparseForces {
 
 /// Pre-collision populations of cell (i, j, k) at a step of parity Odd, with wrap and bounce-back.
 template <class L, bool Odd>
-inline void read_cell(const float* f, const Flag* flags, const Grid& g, const WallMotion& walls, int i, int j, int k,
-                      float (&fs)[L::Q]) {
+inline void read_cell(const float* f, const Flag* flags, const Grid& g, const WallMotion& walls, int i, int j,
+                      int k, float (&fs)[L::Q]) {
   const Index N = g.n_cells;
   const Index n = g.linear(i, j, k);
   const bool near = (flags[n] & kNearSolid) != 0;
@@ -170,7 +173,8 @@ inline void write_cell(float* f, const Grid& g, int i, int j, int k, const float
 
 /// ρ and u of shifted populations (u includes half the uniform force, as the collision uses).
 template <class L>
-inline void macroscopic(const float (&fs)[L::Q], const float* force, float& rho, float& ux, float& uy, float& uz) {
+inline void macroscopic(const float (&fs)[L::Q], const float* force, float& rho, float& ux, float& uy,
+                        float& uz) {
   float drho, jx, jy, jz;
   moments<L>(fs, drho, jx, jy, jz);
   rho = 1.0f + drho;
@@ -195,8 +199,10 @@ struct BulkStep {
     const Index N = g.n_cells;
     const Index n = g.linear(i, j, k);
     // row offsets for c_y = ±1 and c_z = ±1, with periodic wrap (0 for a dimension of size 1)
-    const Index yp = j == g.ny - 1 ? -Index(g.ny - 1) * g.oy : g.oy, ym = j == 0 ? Index(g.ny - 1) * g.oy : -g.oy;
-    const Index zp = k == g.nz - 1 ? -Index(g.nz - 1) * g.oz : g.oz, zm = k == 0 ? Index(g.nz - 1) * g.oz : -g.oz;
+    const Index yp = j == g.ny - 1 ? -Index(g.ny - 1) * g.oy : g.oy,
+                ym = j == 0 ? Index(g.ny - 1) * g.oy : -g.oy;
+    const Index zp = k == g.nz - 1 ? -Index(g.nz - 1) * g.oz : g.oz,
+                zm = k == 0 ? Index(g.nz - 1) * g.oz : -g.oz;
     float fs[L::Q];
     fs[0] = f[n];
     GYRO_UNROLL

@@ -16,22 +16,27 @@ using core::fmt;
 void validate(const SolverConfig& c) {
   const auto& e = c.extent;
   if (e.nx < 1 || e.ny < 1 || e.nz < 1 || e.cells() > (Index(1) << 34))
-    throw ConfigError(fmt("solver: extent {}×{}×{}; allowed: each ≥ 1 and at most 2^34 cells", e.nx, e.ny, e.nz));
+    throw ConfigError(
+        fmt("solver: extent {}×{}×{}; allowed: each ≥ 1 and at most 2^34 cells", e.nx, e.ny, e.nz));
   if (!(c.tau > 0.5) || !std::isfinite(c.tau))
-    throw ConfigError(fmt("solver: tau = {}; allowed: tau > 0.5 (stability bound of the BGK/TRT relaxation)", c.tau));
+    throw ConfigError(
+        fmt("solver: tau = {}; allowed: tau > 0.5 (stability bound of the BGK/TRT relaxation)", c.tau));
   if (!(c.trt_lambda > 0.0)) throw ConfigError(fmt("solver: trt_lambda = {}; allowed: > 0", c.trt_lambda));
   if (!(c.smagorinsky_c >= 0.0 && c.smagorinsky_c <= 0.5))
     throw ConfigError(fmt("solver: smagorinsky_c = {}; allowed: 0 … 0.5", c.smagorinsky_c));
-  if (!(c.rho_inf > 0.5 && c.rho_inf < 1.5)) throw ConfigError(fmt("solver: rho_inf = {}; allowed: 0.5 … 1.5", c.rho_inf));
+  if (!(c.rho_inf > 0.5 && c.rho_inf < 1.5))
+    throw ConfigError(fmt("solver: rho_inf = {}; allowed: 0.5 … 1.5", c.rho_inf));
   if (c.sponge_cells < 0) throw ConfigError(fmt("solver: sponge_cells = {}; allowed: ≥ 0", c.sponge_cells));
   if (!(c.sponge_strength >= 0.0 && c.sponge_strength <= 1.0))
     throw ConfigError(fmt("solver: sponge_strength = {}; allowed: 0 … 1", c.sponge_strength));
-  if (c.watchdog_every < 0) throw ConfigError(fmt("solver: watchdog_every = {}; allowed: ≥ 0", c.watchdog_every));
+  if (c.watchdog_every < 0)
+    throw ConfigError(fmt("solver: watchdog_every = {}; allowed: ≥ 0", c.watchdog_every));
   for (int f = 0; f < 6; ++f) {
     const int a = f / 2;
     const int n = a == 0 ? e.nx : (a == 1 ? e.ny : e.nz);
     if (c.faces[f] != FaceKind::Periodic && n < 3)
-      throw ConfigError(fmt("solver: face {} is open but the domain is {} cells thick there; allowed: ≥ 3", f, n));
+      throw ConfigError(
+          fmt("solver: face {} is open but the domain is {} cells thick there; allowed: ≥ 3", f, n));
   }
 }
 
@@ -52,15 +57,21 @@ template <class Fn>
 void Solver<L, B>::dispatch(bool odd, Fn&& fn) const {
   const bool les = cfg_.smagorinsky_c > 0.0;
   auto by_parity = [&]<class Op, bool Les>() {
-    if (odd) fn.template operator()<Op, Les, true>();
-    else fn.template operator()<Op, Les, false>();
+    if (odd)
+      fn.template operator()<Op, Les, true>();
+    else
+      fn.template operator()<Op, Les, false>();
   };
   if (cfg_.collision == CollisionKind::Bgk) {
-    if (les) by_parity.template operator()<Bgk, true>();
-    else by_parity.template operator()<Bgk, false>();
+    if (les)
+      by_parity.template operator()<Bgk, true>();
+    else
+      by_parity.template operator()<Bgk, false>();
   } else {
-    if (les) by_parity.template operator()<Trt, true>();
-    else by_parity.template operator()<Trt, false>();
+    if (les)
+      by_parity.template operator()<Trt, true>();
+    else
+      by_parity.template operator()<Trt, false>();
   }
 }
 
@@ -207,7 +218,8 @@ void Solver<L, B>::set_wall_motion(int material, std::array<double, 3> u, std::a
 }
 
 template <class L, class B>
-void Solver<L, B>::set_inflow_profile(int face, const std::function<std::array<double, 3>(int, int, int)>& profile) {
+void Solver<L, B>::set_inflow_profile(int face,
+                                      const std::function<std::array<double, 3>(int, int, int)>& profile) {
   if (face < 0 || face > 5 || cfg_.faces[face] != FaceKind::Inflow)
     throw ConfigError(fmt("solver: inflow profile on face {}, which is not an Inflow face", face));
   std::vector<float> host(std::size_t(3 * face_cells_), 0.0f);
@@ -236,7 +248,8 @@ void Solver<L, B>::initialize_uniform(double rho, std::array<double, 3> u) {
 }
 
 template <class L, class B>
-void Solver<L, B>::initialize(const std::function<void(int, int, int, double&, std::array<double, 3>&)>& field) {
+void Solver<L, B>::initialize(
+    const std::function<void(int, int, int, double&, std::array<double, 3>&)>& field) {
   const Grid& g = grid_;
   std::vector<float> host(std::size_t(L::Q) * std::size_t(g.n_cells));
   for (int k = 0; k < g.nz; ++k)
@@ -326,8 +339,10 @@ void Solver<L, B>::step() {
       FacePrepass<L, Odd> k{f, flags, entries, g, walls_, open, {p.force[0], p.force[1], p.force[2]}};
       core::for_each_index(backend, face_entry_count_, k);
     };
-    if (odd) pre.template operator()<true>();
-    else pre.template operator()<false>();
+    if (odd)
+      pre.template operator()<true>();
+    else
+      pre.template operator()<false>();
   }
 
   const SparseForces sparse{forced_cells_.data(), forced_values_.data(), forced_count_};
@@ -339,10 +354,12 @@ void Solver<L, B>::step() {
     // every row, without its two end cells (they wrap in x and take the special path)
     const core::Box3 box{{g.nx > 1 ? 1 : 0, 0, 0}, {g.nx > 1 ? g.nx - 1 : 1, g.ny, g.nz}};
     core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd>{f, flags, g, p});
-    core::for_each_index(backend, n_special,
-                         SpecialStep<L, Op, Les, Odd>{f, flags, special, false, g, p, walls_, open, sp, sparse});
-    core::for_each_index(backend, n_forced,
-                         SpecialStep<L, Op, Les, Odd>{f, flags, forced, true, g, p, walls_, open, sp, sparse});
+    core::for_each_index(
+        backend, n_special,
+        SpecialStep<L, Op, Les, Odd>{f, flags, special, false, g, p, walls_, open, sp, sparse});
+    core::for_each_index(
+        backend, n_forced,
+        SpecialStep<L, Op, Les, Odd>{f, flags, forced, true, g, p, walls_, open, sp, sparse});
   });
   ++steps_;
   if (cfg_.watchdog_every > 0 && steps_ % cfg_.watchdog_every == 0) check_health();
@@ -358,15 +375,23 @@ std::vector<Macro> Solver<L, B>::macroscopic(const std::vector<Index>& cells) co
   core::Buffer<float, B> dev_out(4 * count);
   const bool odd = (steps_ % 2) == 1;
   auto run = [&]<bool Odd>() {
-    MacroKernel<L, Odd> k{f_.data(), flags_.data(), dev_cells.data(), dev_out.data(), grid_, walls_,
+    MacroKernel<L, Odd> k{f_.data(),
+                          flags_.data(),
+                          dev_cells.data(),
+                          dev_out.data(),
+                          grid_,
+                          walls_,
                           {uniform_force_[0], uniform_force_[1], uniform_force_[2]}};
     core::for_each_index(B{}, count, k);
   };
-  if (odd) run.template operator()<true>();
-  else run.template operator()<false>();
+  if (odd)
+    run.template operator()<true>();
+  else
+    run.template operator()<false>();
   std::vector<float> host(std::size_t(4 * count));
   dev_out.copy_to_host(host.data(), 4 * count);
-  for (std::size_t m = 0; m < out.size(); ++m) out[m] = {host[4 * m], host[4 * m + 1], host[4 * m + 2], host[4 * m + 3]};
+  for (std::size_t m = 0; m < out.size(); ++m)
+    out[m] = {host[4 * m], host[4 * m + 1], host[4 * m + 2], host[4 * m + 3]};
   return out;
 }
 
@@ -376,12 +401,19 @@ std::vector<Macro> Solver<L, B>::macroscopic_field() const {
   core::Buffer<float, B> dev_out(4 * count);
   const bool odd = (steps_ % 2) == 1;
   auto run = [&]<bool Odd>() {
-    MacroKernel<L, Odd> k{f_.data(), flags_.data(), nullptr, dev_out.data(), grid_, walls_,
+    MacroKernel<L, Odd> k{f_.data(),
+                          flags_.data(),
+                          nullptr,
+                          dev_out.data(),
+                          grid_,
+                          walls_,
                           {uniform_force_[0], uniform_force_[1], uniform_force_[2]}};
     core::for_each_index(B{}, count, k);
   };
-  if (odd) run.template operator()<true>();
-  else run.template operator()<false>();
+  if (odd)
+    run.template operator()<true>();
+  else
+    run.template operator()<false>();
   std::vector<Macro> out(static_cast<std::size_t>(count));
   dev_out.copy_to_host(reinterpret_cast<float*>(out.data()), 4 * count);
   return out;
@@ -399,8 +431,8 @@ std::vector<Macro> Solver<L, B>::sample(const std::vector<std::array<double, 3>>
     const int n[3] = {g.nx, g.ny, g.nz};
     for (int a = 0; a < 3; ++a) {
       if (!(p[a] >= 0.0 && p[a] <= n[a] - 1))
-        throw ConfigError(fmt("sample point ({}, {}, {}) outside the lattice 0 … ({}, {}, {})", p[0], p[1], p[2],
-                              g.nx - 1, g.ny - 1, g.nz - 1));
+        throw ConfigError(fmt("sample point ({}, {}, {}) outside the lattice 0 … ({}, {}, {})", p[0], p[1],
+                              p[2], g.nx - 1, g.ny - 1, g.nz - 1));
       base[a] = std::min(int(std::floor(p[a])), std::max(n[a] - 2, 0));
       t[a] = n[a] > 1 ? p[a] - base[a] : 0.0;
     }
@@ -416,7 +448,8 @@ std::vector<Macro> Solver<L, B>::sample(const std::vector<std::array<double, 3>>
   for (std::size_t s = 0; s < points.size(); ++s) {
     double acc[4] = {0, 0, 0, 0};
     for (int c = 0; c < 8; ++c) {
-      const double w = ((c & 1) ? frac[s][0] : 1 - frac[s][0]) * (((c >> 1) & 1) ? frac[s][1] : 1 - frac[s][1]) *
+      const double w = ((c & 1) ? frac[s][0] : 1 - frac[s][0]) *
+                       (((c >> 1) & 1) ? frac[s][1] : 1 - frac[s][1]) *
                        (((c >> 2) & 1) ? frac[s][2] : 1 - frac[s][2]);
       const Macro& v = m[8 * s + c];
       acc[0] += w * v.rho, acc[1] += w * v.ux, acc[2] += w * v.uy, acc[3] += w * v.uz;
@@ -451,7 +484,12 @@ BodyLoads Solver<L, B>::body_loads(int material, std::array<double, 3> reference
   if (steps_ == 0 || near_solid_count_ == 0) return out;
   const bool last_odd = ((steps_ - 1) % 2) == 1;
   auto run = [&]<bool LastOdd>() {
-    MomentumExchange<L, LastOdd> k{f_.data(), flags_.data(), near_solid_.data(), grid_, walls_, material,
+    MomentumExchange<L, LastOdd> k{f_.data(),
+                                   flags_.data(),
+                                   near_solid_.data(),
+                                   grid_,
+                                   walls_,
+                                   material,
                                    {reference[0], reference[1], reference[2]}};
     return core::reduce_sum6(B{}, near_solid_count_, k);
   };
@@ -473,7 +511,8 @@ template <class L, class B>
 void Solver<L, B>::check_health() const {
   const bool odd = (steps_ % 2) == 1;
   auto run = [&]<bool Odd>() {
-    return core::reduce_max(B{}, grid_.n_cells, HealthKernel<L, Odd>{f_.data(), flags_.data(), grid_, walls_});
+    return core::reduce_max(B{}, grid_.n_cells,
+                            HealthKernel<L, Odd>{f_.data(), flags_.data(), grid_, walls_});
   };
   const double worst = odd ? run.template operator()<true>() : run.template operator()<false>();
   const double band = std::min(1.0 - cfg_.watchdog_rho_min, cfg_.watchdog_rho_max - 1.0);
@@ -483,18 +522,21 @@ void Solver<L, B>::check_health() const {
   for (Index n = 0; n < grid_.n_cells; ++n) {
     if (flag_type(flags_host_[std::size_t(n)]) == kSolid) continue;
     const Macro& m = field[std::size_t(n)];
-    const bool bad = !std::isfinite(m.rho) || !std::isfinite(m.ux) || !std::isfinite(m.uy) || !std::isfinite(m.uz) ||
-                     m.rho < cfg_.watchdog_rho_min || m.rho > cfg_.watchdog_rho_max;
+    const bool bad = !std::isfinite(m.rho) || !std::isfinite(m.ux) || !std::isfinite(m.uy) ||
+                     !std::isfinite(m.uz) || m.rho < cfg_.watchdog_rho_min || m.rho > cfg_.watchdog_rho_max;
     if (!bad) continue;
     int i, j, k;
     grid_.coords(n, i, j, k);
-    throw core::SimulationError(fmt(
-        "watchdog: step {}: cell ({}, {}, {}) has rho = {:.6g}, u = ({:.4g}, {:.4g}, {:.4g}) (lattice units); allowed "
-        "rho {} … {}, finite values. The flow went unstable: lower the lattice speed, refine the grid or raise the "
-        "LES constant.",
-        steps_, i, j, k, m.rho, m.ux, m.uy, m.uz, cfg_.watchdog_rho_min, cfg_.watchdog_rho_max));
+    throw core::SimulationError(
+        fmt("watchdog: step {}: cell ({}, {}, {}) has rho = {:.6g}, u = ({:.4g}, {:.4g}, {:.4g}) (lattice "
+            "units); allowed "
+            "rho {} … {}, finite values. The flow went unstable: lower the lattice speed, refine the grid or "
+            "raise the "
+            "LES constant.",
+            steps_, i, j, k, m.rho, m.ux, m.uy, m.uz, cfg_.watchdog_rho_min, cfg_.watchdog_rho_max));
   }
-  throw core::SimulationError(fmt("watchdog: step {}: a population is not finite (max |drho| = {:.3g})", steps_, worst));
+  throw core::SimulationError(
+      fmt("watchdog: step {}: a population is not finite (max |drho| = {:.3g})", steps_, worst));
 }
 
 template <class L, class B>

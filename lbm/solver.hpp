@@ -23,11 +23,11 @@ struct SolverConfig {
   double tau = 0.6;  // molecular relaxation time, ν = (τ − ½)/3; must exceed ½
   CollisionKind collision = CollisionKind::Trt;
   double trt_lambda = 3.0 / 16.0;
-  double smagorinsky_c = 0.0;  // Smagorinsky constant C_s; 0 switches LES off
+  double smagorinsky_c = 0.0;       // Smagorinsky constant C_s; 0 switches LES off
   std::array<FaceKind, 6> faces{};  // x−, x+, y−, y+, z−, z+ (default periodic)
   double rho_inf = 1.0;
   std::array<double, 3> u_inf{0, 0, 0};
-  int sponge_cells = 0;         // sponge layer thickness in front of Outflow faces (0 = none)
+  int sponge_cells = 0;          // sponge layer thickness in front of Outflow faces (0 = none)
   double sponge_strength = 0.1;  // relaxation rate towards the far field at the face
   int watchdog_every = 100;      // steps between health checks (0 = never)
   double watchdog_rho_min = 0.7, watchdog_rho_max = 1.3;

@@ -24,9 +24,13 @@ namespace gyro::lbm {
 using core::Index;
 
 template <bool Odd>
-constexpr int own_slot(int i) { return Odd ? i : i + 1; }  // slot at n holding the incoming f_i
+constexpr int own_slot(int i) {
+  return Odd ? i : i + 1;
+}  // slot at n holding the incoming f_i
 template <bool Odd>
-constexpr int nb_slot(int i) { return Odd ? i + 1 : i; }   // slot at n + c_i holding incoming f_{i+1}
+constexpr int nb_slot(int i) {
+  return Odd ? i + 1 : i;
+}  // slot at n + c_i holding incoming f_{i+1}
 
 /// Where the post-collision f_i (odd i) and f_{i+1} of cell n were stored in a step of parity Odd:
 /// f_i at (n + c_i, nb_slot), f_{i+1} at (n, own_slot). The momentum exchange reads them there.

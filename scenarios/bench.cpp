@@ -84,8 +84,8 @@ std::vector<BenchRow> run_bench(const BenchOptions& o) {
       for (int t : o.threads) {
         const BenchRow r = lattice == "D3Q27" ? bench_one<lbm::D3Q27>(size, t, bandwidth[t], o.min_seconds)
                                               : bench_one<lbm::D3Q19>(size, t, bandwidth[t], o.min_seconds);
-        core::log_info("bench: {} {}^3 {} thread(s): {:.1f} MLUPS, {:.0f}% of the bandwidth limit", r.lattice, size,
-                       t, r.mlups, 100 * r.fraction_of_limit);
+        core::log_info("bench: {} {}^3 {} thread(s): {:.1f} MLUPS, {:.0f}% of the bandwidth limit", r.lattice,
+                       size, t, r.mlups, 100 * r.fraction_of_limit);
         rows.push_back(r);
       }
   return rows;
@@ -96,17 +96,23 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool json) {
     nlohmann::json j;
     j["rows"] = nlohmann::json::array();
     for (const auto& r : rows)
-      j["rows"].push_back({{"lattice", r.lattice}, {"cells", r.cells}, {"threads", r.threads}, {"mlups", r.mlups},
-                           {"bytes_per_cell", r.bytes_per_cell}, {"bandwidth_gb_s", r.bandwidth_gb_s},
-                           {"fraction_of_limit", r.fraction_of_limit}, {"steps", r.steps},
+      j["rows"].push_back({{"lattice", r.lattice},
+                           {"cells", r.cells},
+                           {"threads", r.threads},
+                           {"mlups", r.mlups},
+                           {"bytes_per_cell", r.bytes_per_cell},
+                           {"bandwidth_gb_s", r.bandwidth_gb_s},
+                           {"fraction_of_limit", r.fraction_of_limit},
+                           {"steps", r.steps},
                            {"special_fraction", r.special_fraction}});
     return j.dump(2) + "\n";
   }
-  std::string s = "lattice   cells       threads  MLUPS    B/cell  copy GB/s  limit MLUPS  fraction  special\n";
+  std::string s =
+      "lattice   cells       threads  MLUPS    B/cell  copy GB/s  limit MLUPS  fraction  special\n";
   for (const auto& r : rows)
-    s += core::fmt("{:<9} {:<11} {:<8} {:<8.1f} {:<7.0f} {:<10.1f} {:<12.1f} {:<9.2f} {:.3f}\n", r.lattice, r.cells,
-                   r.threads, r.mlups, r.bytes_per_cell, r.bandwidth_gb_s, r.bandwidth_gb_s * 1e3 / r.bytes_per_cell,
-                   r.fraction_of_limit, r.special_fraction);
+    s += core::fmt("{:<9} {:<11} {:<8} {:<8.1f} {:<7.0f} {:<10.1f} {:<12.1f} {:<9.2f} {:.3f}\n", r.lattice,
+                   r.cells, r.threads, r.mlups, r.bytes_per_cell, r.bandwidth_gb_s,
+                   r.bandwidth_gb_s * 1e3 / r.bytes_per_cell, r.fraction_of_limit, r.special_fraction);
   return s;
 }
 

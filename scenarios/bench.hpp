@@ -23,7 +23,7 @@ struct BenchRow {
   double bandwidth_gb_s;     // STREAM-like copy with the same thread count
   double fraction_of_limit;  // mlups / (bandwidth / bytes_per_cell)
   long steps;
-  double special_fraction;   // share of cells on the general (non-vectorized) path
+  double special_fraction;  // share of cells on the general (non-vectorized) path
 };
 
 /// STREAM "copy" b[i] = a[i] on `threads` threads over 2 × 256 MiB; bytes counted as STREAM does

@@ -1,7 +1,7 @@
 /// gyrosim — command line. `gyrosim run FILE --out DIR`, `gyrosim bench`, `gyrosim cases`.
-#include <CLI/CLI.hpp>
 #include <omp.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -25,8 +25,9 @@ int run_command(const std::string& file, const std::string& out_dir, const std::
   toml::table scenario = scenarios::load_toml(file);
   for (const auto& s : sets) scenarios::apply_override(scenario, s);
   if (!scenario.get("case"))
-    throw core::ConfigError(file + ": no 'case' key. This version runs the validation cases "
-                                   "(scenarios/validation/*.toml); flight scenarios arrive with the takeoff study.");
+    throw core::ConfigError(file +
+                            ": no 'case' key. This version runs the validation cases "
+                            "(scenarios/validation/*.toml); flight scenarios arrive with the takeoff study.");
   const std::string dir = out_dir.empty() ? "runs/" + std::filesystem::path(file).stem().string() : out_dir;
   scenarios::RunOutput output(dir, overwrite);
   core::log_info("gyrosim run {} -> {} ({} OpenMP threads)", file, dir, omp_get_max_threads());
@@ -38,11 +39,13 @@ int run_command(const std::string& file, const std::string& out_dir, const std::
   result["threads"] = omp_get_max_threads();
   output.write_atomic("result.json", result.dump(2) + "\n");
   for (const auto& [name, m] : result["metrics"].items())
-    core::log_info("  {:<28} error {:<12.6g} tolerance {:<8.3g} {}", name, m.value("error", m["measured"].get<double>()),
-                   m.value("tolerance", 0.0), m["passed"].get<bool>() ? "ok" : "FAILED");
+    core::log_info("  {:<28} error {:<12.6g} tolerance {:<8.3g} {}", name,
+                   m.value("error", m["measured"].get<double>()), m.value("tolerance", 0.0),
+                   m["passed"].get<bool>() ? "ok" : "FAILED");
   const bool passed = result.value("passed", false);
   core::log_info("{}: {} ({:.1f} s, {:.1f} MLUPS); wrote {}/result.json", result["case"].get<std::string>(),
-                 passed ? "passed" : "FAILED", result.value("wall_time_s", 0.0), result.value("mlups", 0.0), dir);
+                 passed ? "passed" : "FAILED", result.value("wall_time_s", 0.0), result.value("mlups", 0.0),
+                 dir);
   return passed ? 0 : 1;
 }
 
@@ -94,13 +97,15 @@ int main(int argc, char** argv) {
       std::stringstream ss(lattices);
       std::string item;
       while (std::getline(ss, item, ',')) {
-        if (item != "D3Q19" && item != "D3Q27") throw core::ConfigError("bench: --lattices " + item + "; allowed: D3Q19, D3Q27");
+        if (item != "D3Q19" && item != "D3Q27")
+          throw core::ConfigError("bench: --lattices " + item + "; allowed: D3Q19, D3Q27");
         bo.lattices.push_back(item);
       }
       for (int s : bo.sizes)
         if (s < 8 || s > 512) throw core::ConfigError(core::fmt("bench: --sizes {}; allowed: 8 … 512", s));
       for (int t : bo.threads)
-        if (t < 1 || t > 1024) throw core::ConfigError(core::fmt("bench: --threads {}; allowed: 1 … 1024", t));
+        if (t < 1 || t > 1024)
+          throw core::ConfigError(core::fmt("bench: --threads {}; allowed: 1 … 1024", t));
       const auto rows = scenarios::run_bench(bo);
       std::cout << scenarios::format_bench(rows, bo.json);
       if (!bench_out.empty()) {

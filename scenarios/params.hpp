@@ -20,13 +20,16 @@ class ParamReader {
   double number(const std::string& key, double fallback, double min, double max);
   int integer(const std::string& key, int fallback, int min, int max);
   bool boolean(const std::string& key, bool fallback);
-  std::string choice(const std::string& key, const std::string& fallback, std::initializer_list<const char*> allowed);
+  std::string choice(const std::string& key, const std::string& fallback,
+                     std::initializer_list<const char*> allowed);
   std::string text(const std::string& key, const std::string& fallback);
   std::vector<double> numbers(const std::string& key, std::vector<double> fallback, double min, double max);
   /// A nested table (created if missing), for a reader of its own.
   toml::table& table(const std::string& key);
   /// Throws if the table holds a key nobody asked for.
   void finish();
+  /// Throws ConfigError for `key` with the file, line and key in front of `why`.
+  [[noreturn]] void reject(const std::string& key, const std::string& why) const { fail(key, why); }
 
  private:
   std::string where(const std::string& key) const;

@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/log.hpp"
+#include "core/units.hpp"
 #include "lbm/bodies.hpp"
 #include "lbm/solver.hpp"
 #include "scenarios/params.hpp"
@@ -19,22 +20,23 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr const char* kNames[] = {"poiseuille", "couette", "taylor_green", "cavity", "cylinder",
-                                  "sphere", "closed_box", "uniform_flow", "cube_les", nullptr};
+constexpr const char* kNames[] = {"poiseuille", "couette",    "taylor_green", "cavity",   "cylinder",
+                                  "sphere",     "closed_box", "uniform_flow", "cube_les", nullptr};
 
 /// Settings shared by every case: lattice, collision, LES.
 struct Common {
   std::string lattice;
   lbm::CollisionKind collision;
   double smagorinsky_c;
+  double u_limit;  // largest lattice speed a set-up in SI units may reach
 };
 
 /// One measured quantity against its reference.
-void metric(json& out, const std::string& name, double measured, double reference, double error, double tolerance,
-            const std::string& reference_text) {
+void metric(json& out, const std::string& name, double measured, double reference, double error,
+            double tolerance, const std::string& reference_text) {
   const bool ok = std::isfinite(error) && error <= tolerance;
-  out["metrics"][name] = {{"measured", measured}, {"reference", reference}, {"error", error},
-                          {"tolerance", tolerance}, {"passed", ok}, {"source", reference_text}};
+  out["metrics"][name] = {{"measured", measured},   {"reference", reference}, {"error", error},
+                          {"tolerance", tolerance}, {"passed", ok},           {"source", reference_text}};
   if (!ok) out["passed"] = false;
 }
 
@@ -50,8 +52,8 @@ void finish_timing(json& out, const S& s, Clock::time_point t0) {
 
 /// Steps until probe() changes by less than rel_tol (relative) between checks, or max_steps.
 template <class S>
-bool run_until_steady(S& s, const std::function<double()>& probe, long check_every, double rel_tol, long max_steps,
-                      const std::string& label) {
+bool run_until_steady(S& s, const std::function<double()>& probe, long check_every, double rel_tol,
+                      long max_steps, const std::string& label) {
   core::Progress progress(label, double(max_steps), double(s.grid().n_cells));
   double last = probe();
   while (s.step_count() < max_steps) {
@@ -134,7 +136,8 @@ json couette(ParamReader& p, const Common& c) {
   std::vector<core::Index> column;
   for (int j = 1; j < ny - 1; ++j) column.push_back(j);
   const bool steady = run_until_steady(
-      s, [&] { return double(s.macroscopic({column[column.size() / 4]})[0].ux); }, 500, 1e-9, max_steps, "couette");
+      s, [&] { return double(s.macroscopic({column[column.size() / 4]})[0].ux); }, 500, 1e-9, max_steps,
+      "couette");
   const auto m = s.macroscopic(column);
   double e2 = 0, a2 = 0;
   const double y0 = 0.5, h = ny - 2.0;
@@ -185,7 +188,8 @@ json taylor_green(ParamReader& p, const Common& c) {
   // least-squares slope of ln E(t)
   double st = 0, sl = 0, stt = 0, stl = 0;
   const double m = double(ts.size());
-  for (std::size_t q = 0; q < ts.size(); ++q) st += ts[q], sl += ls[q], stt += ts[q] * ts[q], stl += ts[q] * ls[q];
+  for (std::size_t q = 0; q < ts.size(); ++q)
+    st += ts[q], sl += ls[q], stt += ts[q] * ts[q], stl += ts[q] * ls[q];
   const double slope = (m * stl - st * sl) / (m * stt - st * st);
   json out = {{"passed", true}, {"expected_rate_per_step", rate}};
   metric(out, "energy_decay_rate", -slope, rate, std::abs(-slope - rate) / rate, 0.01,
@@ -200,12 +204,12 @@ json taylor_green(ParamReader& p, const Common& c) {
 /// Table II (v on the horizontal centreline), Re = 100, 129×129 grid. End points (walls) left out.
 constexpr double kGhiaY[] = {0.9766, 0.9688, 0.9609, 0.9531, 0.8516, 0.7344, 0.6172, 0.5000,
                              0.4531, 0.2813, 0.1719, 0.1016, 0.0703, 0.0625, 0.0547};
-constexpr double kGhiaU[] = {0.84123, 0.78871, 0.73722, 0.68717, 0.23151, 0.00332, -0.13641, -0.20581,
+constexpr double kGhiaU[] = {0.84123,  0.78871,  0.73722,  0.68717,  0.23151,  0.00332,  -0.13641, -0.20581,
                              -0.21090, -0.15662, -0.10150, -0.06434, -0.04775, -0.04192, -0.03717};
 constexpr double kGhiaX[] = {0.9688, 0.9609, 0.9531, 0.9453, 0.9063, 0.8594, 0.8047, 0.5000,
                              0.2344, 0.2266, 0.1563, 0.0938, 0.0781, 0.0703, 0.0625};
 constexpr double kGhiaV[] = {-0.05906, -0.07391, -0.08864, -0.10313, -0.16914, -0.22445, -0.24533, 0.05454,
-                             0.17527, 0.17507, 0.16077, 0.12317, 0.10890, 0.10091, 0.09233};
+                             0.17527,  0.17507,  0.16077,  0.12317,  0.10890,  0.10091,  0.09233};
 
 template <class L>
 json cavity(ParamReader& p, const Common& c) {
@@ -226,7 +230,11 @@ json cavity(ParamReader& p, const Common& c) {
   const auto t0 = Clock::now();
   const double mid = 0.5 + 0.5 * n;
   const bool steady = run_until_steady(
-      s, [&] { return double(s.sample({{mid, 0.5 + 0.4531 * n, 0}})[0].ux); }, 1000, 1e-7, max_steps, "cavity");
+      s,
+      [&] {
+        return double(s.sample({{mid, 0.5 + 0.4531 * n, 0}})[0].ux);
+      },
+      1000, 1e-7, max_steps, "cavity");
   std::vector<std::array<double, 3>> pu, pv;
   for (double y : kGhiaY) pu.push_back({mid, 0.5 + y * n, 0});
   for (double x : kGhiaX) pv.push_back({0.5 + x * n, mid, 0});
@@ -236,8 +244,12 @@ json cavity(ParamReader& p, const Common& c) {
   for (std::size_t q = 0; q < pu.size(); ++q) {
     du = std::max(du, std::abs(mu[q].ux / u_lid - kGhiaU[q]));
     dv = std::max(dv, std::abs(mv[q].uy / u_lid - kGhiaV[q]));
-    profile.push_back({{"y", kGhiaY[q]}, {"u", mu[q].ux / u_lid}, {"u_ghia", kGhiaU[q]}, {"x", kGhiaX[q]},
-                       {"v", mv[q].uy / u_lid}, {"v_ghia", kGhiaV[q]}});
+    profile.push_back({{"y", kGhiaY[q]},
+                       {"u", mu[q].ux / u_lid},
+                       {"u_ghia", kGhiaU[q]},
+                       {"x", kGhiaX[q]},
+                       {"v", mv[q].uy / u_lid},
+                       {"v_ghia", kGhiaV[q]}});
   }
   json out = {{"passed", true}, {"converged", steady}, {"tau", tau}, {"centrelines", profile}};
   metric(out, "u_centreline_max_dev", du, 0.0, du, 0.02, "Ghia et al. 1982 Table I, Re 100 (units of U)");
@@ -256,15 +268,25 @@ json cavity(ParamReader& p, const Common& c) {
 /// Reference: c_D 5.57–5.59, c_L 0.0104–0.0110, Δp 0.1172–0.1176 Pa (ρ = 1).
 template <class L>
 json cylinder(ParamReader& p, const Common& c) {
+  // Physical set-up in SI (ρ = 1 kg/m³, ν = 1e-3 m²/s, U_max = 0.3 m/s); dx from the resolution,
+  // dt given or chosen so that U_max is 0.05 in lattice units.
   const int d = p.integer("diameter_cells", 20, 6, 400);
-  const double u_max = p.number("u_max", 0.05, 1e-3, 0.15);
+  const double dx = 0.1 / d;  // m per cell
+  const double dt = p.number("dt_s", 0.05 * dx / 0.3, 1e-9, 1.0);
   const long max_steps = p.integer("max_steps", 400000, 100, 100000000);
   p.finish();
-  const double dx = 0.1 / d;  // m per cell
+  core::LatticeUnits units;
+  try {
+    units = core::LatticeUnits::make(dx, dt, 1.0, 0.3, "peak inflow speed U_max", c.u_limit);
+  } catch (const core::ConfigError& e) {
+    p.reject("dt_s", core::fmt("= {}: {}", dt, e.what()));
+  }
+  const double u_max = units.to_lattice_velocity(0.3);
+  const double tau = units.tau_for_viscosity(1e-3);
   const int nx = int(std::lround(2.2 / dx)) + 1;
   const int h = int(std::lround(0.41 / dx));
   const int ny = h + 2;
-  const double u_mean = 2.0 / 3.0 * u_max, nu = u_mean * d / 20.0, tau = 3 * nu + 0.5;
+  const double u_mean = 2.0 / 3.0 * u_max;
   lbm::SolverConfig cfg = base_config(c, {nx, ny, 1}, tau);
   cfg.faces[0] = lbm::FaceKind::Inflow;
   cfg.faces[1] = lbm::FaceKind::Outflow;
@@ -291,7 +313,8 @@ json cylinder(ParamReader& p, const Common& c) {
   const auto pr = s.sample({{cx - 0.5 * d, cy, 0}, {cx + 0.5 * d, cy, 0}});
   // Δp* = Δp/(ρŪ²); the reference 0.1175 Pa at Ū = 0.2 m/s, ρ = 1 is 2.9375
   const double dp = (pr[0].rho - pr[1].rho) / 3.0 / (u_mean * u_mean);
-  json out = {{"passed", true}, {"converged", steady}, {"tau", tau}, {"c_l", cl}, {"dx_m", dx}};
+  json out = {{"passed", true}, {"converged", steady},   {"tau", tau}, {"c_l", cl}, {"dx_m", dx},
+              {"dt_s", dt},     {"u_max_lattice", u_max}};
   metric(out, "c_d", cd, 5.58, std::abs(cd - 5.58) / 5.58, 0.02, "Schäfer & Turek 1996, 2D-1: 5.57–5.59");
   metric(out, "delta_p_pa", dp * 0.04, 0.1175, std::abs(dp * 0.04 - 0.1175) / 0.1175, 0.03,
          "Schäfer & Turek 1996, 2D-1: 0.1172–0.1176 Pa");
@@ -306,13 +329,14 @@ json sphere(ParamReader& p, const Common& c) {
   const int d = p.integer("diameter_cells", 16, 4, 200);
   const double re = p.number("reynolds", 100.0, 1.0, 300.0);
   const double u = p.number("u", 0.05, 1e-3, 0.15);
-  const double length_d = p.number("length_d", 10.0, 3.0, 50.0), width_d = p.number("width_d", 6.0, 2.0, 50.0);
+  const double length_d = p.number("length_d", 10.0, 3.0, 50.0),
+               width_d = p.number("width_d", 6.0, 2.0, 50.0);
   const long max_steps = p.integer("max_steps", 100000, 100, 100000000);
   p.finish();
   const int nx = int(length_d * d), nw = int(width_d * d);
   const double nu = u * d / re, tau = 3 * nu + 0.5;
   lbm::SolverConfig cfg = base_config(c, {nx, nw, nw}, tau);
-  cfg.faces = {lbm::FaceKind::Inflow, lbm::FaceKind::Outflow, lbm::FaceKind::Equilibrium,
+  cfg.faces = {lbm::FaceKind::Inflow,      lbm::FaceKind::Outflow,     lbm::FaceKind::Equilibrium,
                lbm::FaceKind::Equilibrium, lbm::FaceKind::Equilibrium, lbm::FaceKind::Equilibrium};
   cfg.u_inf = {u, 0, 0};
   lbm::Solver<L> s(cfg);
@@ -325,7 +349,10 @@ json sphere(ParamReader& p, const Common& c) {
       s, [&] { return s.body_loads(1).force[0] / q; }, 500, 1e-5, max_steps, "sphere");
   const double cd = s.body_loads(1).force[0] / q;
   const double ref = 24.0 / re * (1.0 + 0.15 * std::pow(re, 0.687));
-  json out = {{"passed", true}, {"converged", steady}, {"tau", tau}, {"solid_cells", solid},
+  json out = {{"passed", true},
+              {"converged", steady},
+              {"tau", tau},
+              {"solid_cells", solid},
               {"volume_equivalent_diameter", std::cbrt(6.0 * double(solid) / std::numbers::pi)}};
   metric(out, "c_d", cd, ref, std::abs(cd - ref) / ref, 0.05, "Schiller & Naumann 1933 correlation");
   finish_timing(out, s, t0);
@@ -403,15 +430,16 @@ json cube_les(ParamReader& p, const Common& c) {
   const int nx = 8 * side, nw = 4 * side;
   const double tau = 3 * u * side / re + 0.5;
   lbm::SolverConfig cfg = base_config(c, {nx, nw, nw}, tau);
-  cfg.faces = {lbm::FaceKind::Inflow, lbm::FaceKind::Outflow, lbm::FaceKind::Equilibrium,
+  cfg.faces = {lbm::FaceKind::Inflow,      lbm::FaceKind::Outflow,     lbm::FaceKind::Equilibrium,
                lbm::FaceKind::Equilibrium, lbm::FaceKind::Equilibrium, lbm::FaceKind::Equilibrium};
   cfg.u_inf = {u, 0, 0};
   cfg.sponge_cells = sponge;
   cfg.watchdog_every = 100;
   lbm::Solver<L> s(cfg);
   const double c0 = 2.0 * side, cm = 0.5 * (nw - 1);
-  lbm::voxelize(s, lbm::BoxShape{{c0 - 0.5 * side, cm - 0.5 * side, cm - 0.5 * side},
-                                  {c0 + 0.5 * side - 1, cm + 0.5 * side - 1, cm + 0.5 * side - 1}},
+  lbm::voxelize(s,
+                lbm::BoxShape{{c0 - 0.5 * side, cm - 0.5 * side, cm - 0.5 * side},
+                              {c0 + 0.5 * side - 1, cm + 0.5 * side - 1, cm + 0.5 * side - 1}},
                 1);
   s.commit_geometry();
   const auto t0 = Clock::now();
@@ -428,8 +456,10 @@ json cube_les(ParamReader& p, const Common& c) {
   json out = {{"passed", failure.empty()}, {"tau", tau}, {"watchdog", failure}};
   const double q = 0.5 * u * u * side * side;
   out["c_d"] = s.body_loads(1).force[0] / q;
-  out["metrics"]["steps_without_watchdog"] = {{"measured", s.step_count()}, {"reference", steps},
-                                              {"passed", failure.empty()}, {"source", "stability requirement"}};
+  out["metrics"]["steps_without_watchdog"] = {{"measured", s.step_count()},
+                                              {"reference", steps},
+                                              {"passed", failure.empty()},
+                                              {"source", "stability requirement"}};
   finish_timing(out, s, t0);
   return out;
 }
@@ -458,17 +488,20 @@ json run_validation_case(toml::table& scenario, const std::string& file) {
   const toml::node* kind = scenario.get("case");
   if (!kind || !kind->is_string())
     throw core::ConfigError(file + ": key 'case' missing or not a string; allowed: " + list);
-  const std::string name = top.choice("case", "", {"poiseuille", "couette", "taylor_green", "cavity", "cylinder",
-                                                   "sphere", "closed_box", "uniform_flow", "cube_les"});
+  const std::string name = top.choice("case", "",
+                                      {"poiseuille", "couette", "taylor_green", "cavity", "cylinder",
+                                       "sphere", "closed_box", "uniform_flow", "cube_les"});
   Common c;
   c.lattice = top.choice("lattice", "D3Q19", {"D3Q19", "D3Q27"});
   const std::string op = top.choice("collision", "TRT", {"BGK", "TRT"});
   c.collision = op == "BGK" ? lbm::CollisionKind::Bgk : lbm::CollisionKind::Trt;
   c.smagorinsky_c = top.number("smagorinsky_c", name == "cube_les" ? 0.16 : 0.0, 0.0, 0.5);
+  c.u_limit = top.number("u_lattice_limit", 0.1, 0.01, 0.3);
   top.text("description", "");
   ParamReader params(top.table("params"), file, "params.");
   top.finish();
-  json out = c.lattice == "D3Q19" ? run_case<lbm::D3Q19>(name, params, c) : run_case<lbm::D3Q27>(name, params, c);
+  json out =
+      c.lattice == "D3Q19" ? run_case<lbm::D3Q19>(name, params, c) : run_case<lbm::D3Q27>(name, params, c);
   out["case"] = name;
   out["lattice"] = c.lattice;
   out["collision"] = op;

@@ -2,9 +2,9 @@
 /// scenarios/validation_cases.hpp — the LBM validation cases (issue 2, docs/VALIDATION.md), each
 /// defined by a TOML table and returning its measured quantities next to the reference. The same
 /// code runs from `gyrosim run scenarios/validation/*.toml` and from the tests.
-#include <nlohmann/json.hpp>
 #include <toml++/toml.h>
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace gyro::scenarios {

@@ -1,10 +1,10 @@
 // tests/core/backend_test.cpp ↔ core/backend.hpp: every launch covers its range exactly once and
 // reductions are right, on the host and (offload builds) on the device.
+#include "core/backend.hpp"
+
 #include <gtest/gtest.h>
 
 #include <vector>
-
-#include "core/backend.hpp"
 
 using namespace gyro::core;
 

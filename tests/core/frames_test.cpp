@@ -1,9 +1,9 @@
 // tests/core/frames_test.cpp ↔ core/frames.hpp: sign conventions of DESIGN.md §3.
+#include "core/frames.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "core/frames.hpp"
 
 using namespace gyro::core;
 

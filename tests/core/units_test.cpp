@@ -1,8 +1,9 @@
 // tests/core/units_test.cpp ↔ core/units.hpp
+#include "core/units.hpp"
+
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "core/units.hpp"
 
 using gyro::core::ConfigError;
 using gyro::core::LatticeUnits;

@@ -1,9 +1,10 @@
 // tests/lbm/bodies_test.cpp ↔ lbm/bodies.hpp, momentum exchange in lbm/readout.hpp
+#include "lbm/bodies.hpp"
+
 #include <gtest/gtest.h>
 
 #include <numbers>
 
-#include "lbm/bodies.hpp"
 #include "test_support.hpp"
 
 using namespace gyro;

@@ -19,7 +19,8 @@ TEST(BounceBack, CouetteWallsSitMidLink) {
   s.set_wall_motion(2, {0.04, 0, 0});
   s.commit_geometry();
   s.run(6000);  // diffusion time h²/ν = 64/0.133 ≈ 480 steps; 12 of them
-  for (int j = 1; j < 9; ++j) EXPECT_NEAR(s.macroscopic({j})[0].ux, 0.04 * (j - 0.5) / 8.0, 1e-6) << "j = " << j;
+  for (int j = 1; j < 9; ++j)
+    EXPECT_NEAR(s.macroscopic({j})[0].ux, 0.04 * (j - 0.5) / 8.0, 1e-6) << "j = " << j;
 }
 
 // A tangentially moving wall adds and removes equal momentum on paired links: mass is conserved
@@ -63,7 +64,7 @@ TEST(OpenFaces, UniformStreamPassesThrough) {
   SolverConfig c;
   c.extent = {20, 10, 8};
   c.tau = 0.6;
-  c.faces = {FaceKind::Inflow, FaceKind::Outflow, FaceKind::Equilibrium,
+  c.faces = {FaceKind::Inflow,      FaceKind::Outflow,     FaceKind::Equilibrium,
              FaceKind::Equilibrium, FaceKind::Equilibrium, FaceKind::Equilibrium};
   c.u_inf = {0.06, 0.0, 0.01};
   c.sponge_cells = 3;

@@ -32,7 +32,8 @@ TEST(Forcing, SparseForcesAddTheirSum) {
   c.tau = 0.7;
   Solver<D3Q27> s(c);
   const auto& g = s.grid();
-  std::vector<core::Index> cells = {g.linear(4, 4, 3), g.linear(0, 0, 0), g.linear(9, 7, 5), g.linear(4, 4, 3)};
+  std::vector<core::Index> cells = {g.linear(4, 4, 3), g.linear(0, 0, 0), g.linear(9, 7, 5),
+                                    g.linear(4, 4, 3)};
   std::vector<std::array<float, 3>> f = {{1e-4f, 0, 0}, {0, 2e-4f, 0}, {0, 0, -1e-4f}, {1e-4f, 0, 0}};
   s.set_sparse_forces(cells, f);
   s.run(30);

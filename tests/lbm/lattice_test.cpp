@@ -1,7 +1,7 @@
 // tests/lbm/lattice_test.cpp ↔ lbm/lattice.hpp
-#include <gtest/gtest.h>
-
 #include "lbm/lattice.hpp"
+
+#include <gtest/gtest.h>
 
 using namespace gyro::lbm;
 

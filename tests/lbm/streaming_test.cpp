@@ -28,9 +28,10 @@ class StepTest : public ::testing::Test {
     return c;
   }
 };
-using Variants = ::testing::Types<Variant<D3Q19, CollisionKind::Bgk, false>, Variant<D3Q19, CollisionKind::Trt, false>,
-                                  Variant<D3Q19, CollisionKind::Trt, true>, Variant<D3Q27, CollisionKind::Bgk, true>,
-                                  Variant<D3Q27, CollisionKind::Trt, false>>;
+using Variants =
+    ::testing::Types<Variant<D3Q19, CollisionKind::Bgk, false>, Variant<D3Q19, CollisionKind::Trt, false>,
+                     Variant<D3Q19, CollisionKind::Trt, true>, Variant<D3Q27, CollisionKind::Bgk, true>,
+                     Variant<D3Q27, CollisionKind::Trt, false>>;
 TYPED_TEST_SUITE(StepTest, Variants);
 
 // Collision conserves mass and momentum; streaming only moves populations. In a periodic box the
@@ -100,8 +101,8 @@ TEST(HostDevice, SameStepOnBothBackends) {
   c.extent = {14, 9, 8};
   c.tau = 0.55;
   c.smagorinsky_c = 0.15;
-  c.faces = {FaceKind::Inflow, FaceKind::Outflow, FaceKind::Periodic, FaceKind::Periodic,
-             FaceKind::Periodic, FaceKind::Equilibrium};
+  c.faces = {FaceKind::Inflow,   FaceKind::Outflow,  FaceKind::Periodic,
+             FaceKind::Periodic, FaceKind::Periodic, FaceKind::Equilibrium};
   c.u_inf = {0.04, 0, 0};
   c.sponge_cells = 3;
   Solver<D3Q19, core::Host> h(c);

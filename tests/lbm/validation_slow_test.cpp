@@ -8,5 +8,6 @@ TEST(ValidationSlow, SphereRe100SchillerNaumann) {
   const std::string file = std::string(GYRO_SOURCE_DIR) + "/scenarios/validation/sphere.toml";
   toml::table t = gyro::scenarios::load_toml(file);
   const auto r = gyro::scenarios::run_validation_case(t, file);
-  for (const auto& [name, m] : r["metrics"].items()) EXPECT_TRUE(m["passed"].get<bool>()) << name << ": " << m.dump();
+  for (const auto& [name, m] : r["metrics"].items())
+    EXPECT_TRUE(m["passed"].get<bool>()) << name << ": " << m.dump();
 }

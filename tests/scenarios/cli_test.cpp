@@ -66,6 +66,17 @@ TEST(Cli, BadInputNamesFileKeyAndRangeAndLeavesNoResult) {
   r = gyrosim("run " + kData + "unknown_key.toml --out " + out.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("widht"), std::string::npos) << r.err;
+  // a time step that makes the inflow faster than the lattice speed limit: the message says which
+  // speed, which dx and dt, and what dt would do
+  r = gyrosim(
+      "run " + std::string(GYRO_SOURCE_DIR) +
+      "/scenarios/validation/cylinder.toml --set params.diameter_cells=20 --set params.dt_s=0.01 --out " +
+      out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("cylinder.toml: key 'params.dt_s' = 0.01"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("peak inflow speed U_max 0.3 m/s"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("dx = 0.005 m and dt = 0.01 s"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "result.json"));
   r = gyrosim("run " + kData + "tiny_couette.toml --set params.tau=0.4 --out " + out.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("params.tau"), std::string::npos) << r.err;

@@ -1,9 +1,10 @@
 // tests/scenarios/params_test.cpp ↔ scenarios/params.hpp: bad input gets a message with the file,
 // the key and the allowed range.
+#include "scenarios/params.hpp"
+
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
-#include "scenarios/params.hpp"
 
 using namespace gyro;
 using namespace gyro::scenarios;
@@ -47,7 +48,9 @@ TEST(ParamReader, DefaultsAreWrittenIntoTheResolvedTable) {
   EXPECT_EQ(t["lattice"].value_or(std::string()), "D3Q19");
   toml::table bad = toml::parse("lattice = \"D2Q9\"\n");
   ParamReader q(bad, "y.toml", "");
-  EXPECT_NE(error_of([&] { q.choice("lattice", "D3Q19", {"D3Q19", "D3Q27"}); }).find("\"D3Q19\", \"D3Q27\""),
+  EXPECT_NE(error_of([&] {
+              q.choice("lattice", "D3Q19", {"D3Q19", "D3Q27"});
+            }).find("\"D3Q19\", \"D3Q27\""),
             std::string::npos);
 }
 
