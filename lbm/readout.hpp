@@ -41,6 +41,18 @@ struct MacroKernel {
   }
 };
 
+/// δρ = Σ fs of a non-solid cell (pre-collision state, bounce-back applied), in double.
+template <class L, bool Odd>
+inline double cell_drho(const float* f, const Flag* flags, const Grid& g, const WallMotion& walls, Index n) {
+  int i, j, k;
+  g.coords(n, i, j, k);
+  float fs[L::Q];
+  read_cell<L, Odd>(f, flags, g, walls, i, j, k, fs);
+  double drho = 0.0;
+  for (int q = 0; q < L::Q; ++q) drho += double(fs[q]);
+  return drho;
+}
+
 /// |ρ − 1| at cell n, +inf for NaN or inf anywhere in its populations; 0 for solid cells.
 template <class L, bool Odd>
 struct HealthKernel {
@@ -51,17 +63,13 @@ struct HealthKernel {
 
   double operator()(Index n) const {
     if (flag_type(flags[n]) == kSolid) return 0.0;
-    int i, j, k;
-    g.coords(n, i, j, k);
-    float fs[L::Q];
-    read_cell<L, Odd>(f, flags, g, walls, i, j, k, fs);
-    float drho = 0.0f;
-    for (int q = 0; q < L::Q; ++q) drho += fs[q];
-    if (!(drho == drho) || std::fabs(drho) > 1e30f) return 1e300;
-    return std::fabs(double(drho));
+    const double drho = cell_drho<L, Odd>(f, flags, g, walls, n);
+    if (!(drho == drho) || std::fabs(drho) > 1e30) return 1e300;
+    return std::fabs(drho);
   }
 };
 
+/// ρ of cell n (0 for solid cells): Σ f = Σ fs + Σ w = δρ + 1.
 template <class L, bool Odd>
 struct MassKernel {
   const float* f;
@@ -71,13 +79,7 @@ struct MassKernel {
 
   double operator()(Index n) const {
     if (flag_type(flags[n]) == kSolid) return 0.0;
-    int i, j, k;
-    g.coords(n, i, j, k);
-    float fs[L::Q];
-    read_cell<L, Odd>(f, flags, g, walls, i, j, k, fs);
-    double rho = 0.0;
-    for (int q = 0; q < L::Q; ++q) rho += double(fs[q]) + double(L::w(q));
-    return rho;
+    return 1.0 + cell_drho<L, Odd>(f, flags, g, walls, n);
   }
 };
 

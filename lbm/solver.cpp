@@ -366,6 +366,25 @@ void Solver<L, B>::step() {
 }
 
 template <class L, class B>
+void Solver<L, B>::macroscopic_into(const Index* cells, Index count, float* out) const {
+  const bool odd = (steps_ % 2) == 1;
+  auto run = [&]<bool Odd>() {
+    MacroKernel<L, Odd> k{f_.data(),
+                          flags_.data(),
+                          cells,
+                          out,
+                          grid_,
+                          walls_,
+                          {uniform_force_[0], uniform_force_[1], uniform_force_[2]}};
+    core::for_each_index(B{}, count, k);
+  };
+  if (odd)
+    run.template operator()<true>();
+  else
+    run.template operator()<false>();
+}
+
+template <class L, class B>
 std::vector<Macro> Solver<L, B>::macroscopic(const std::vector<Index>& cells) const {
   const Index count = Index(cells.size());
   std::vector<Macro> out(cells.size());
@@ -373,25 +392,8 @@ std::vector<Macro> Solver<L, B>::macroscopic(const std::vector<Index>& cells) co
   core::Buffer<Index, B> dev_cells(count);
   dev_cells.copy_from_host(cells.data(), count);
   core::Buffer<float, B> dev_out(4 * count);
-  const bool odd = (steps_ % 2) == 1;
-  auto run = [&]<bool Odd>() {
-    MacroKernel<L, Odd> k{f_.data(),
-                          flags_.data(),
-                          dev_cells.data(),
-                          dev_out.data(),
-                          grid_,
-                          walls_,
-                          {uniform_force_[0], uniform_force_[1], uniform_force_[2]}};
-    core::for_each_index(B{}, count, k);
-  };
-  if (odd)
-    run.template operator()<true>();
-  else
-    run.template operator()<false>();
-  std::vector<float> host(std::size_t(4 * count));
-  dev_out.copy_to_host(host.data(), 4 * count);
-  for (std::size_t m = 0; m < out.size(); ++m)
-    out[m] = {host[4 * m], host[4 * m + 1], host[4 * m + 2], host[4 * m + 3]};
+  macroscopic_into(dev_cells.data(), count, dev_out.data());
+  dev_out.copy_to_host(reinterpret_cast<float*>(out.data()), 4 * count);
   return out;
 }
 
@@ -399,21 +401,7 @@ template <class L, class B>
 std::vector<Macro> Solver<L, B>::macroscopic_field() const {
   const Index count = grid_.n_cells;
   core::Buffer<float, B> dev_out(4 * count);
-  const bool odd = (steps_ % 2) == 1;
-  auto run = [&]<bool Odd>() {
-    MacroKernel<L, Odd> k{f_.data(),
-                          flags_.data(),
-                          nullptr,
-                          dev_out.data(),
-                          grid_,
-                          walls_,
-                          {uniform_force_[0], uniform_force_[1], uniform_force_[2]}};
-    core::for_each_index(B{}, count, k);
-  };
-  if (odd)
-    run.template operator()<true>();
-  else
-    run.template operator()<false>();
+  macroscopic_into(nullptr, count, dev_out.data());
   std::vector<Macro> out(static_cast<std::size_t>(count));
   dev_out.copy_to_host(reinterpret_cast<float*>(out.data()), 4 * count);
   return out;

@@ -44,6 +44,7 @@ struct BodyLoads {
 struct Macro {
   float rho, ux, uy, uz;
 };
+static_assert(sizeof(Macro) == 4 * sizeof(float), "kernels write Macro as 4 packed floats");
 
 template <class L, class B = core::DefaultBackend>
 class Solver {
@@ -109,9 +110,10 @@ class Solver {
   template <class Fn>
   void dispatch(bool odd, Fn&& fn) const;
   CollisionParams collision_params() const;
+  /// MacroKernel over `cells` (device pointer, or null for every cell) into `out` (4 floats each).
+  void macroscopic_into(const Index* cells, Index count, float* out) const;
   OpenFaces open_faces() const;
   Sponge sponge() const;
-  void upload_walls() {}
 
   SolverConfig cfg_;
   Grid grid_;
