@@ -83,8 +83,11 @@ inline void equilibrium(float drho, float ux, float uy, float uz, float (&feq)[L
 /// used is the Guo-shifted one, u = (Σ c f + F/2)/ρ [Guo02 eq. 20]. The equilibrium is computed on
 /// the fly, pair by pair, and never held as an array: with 19–27 populations live, a second array
 /// would spill the vector registers (measured: 2000 spill moves in the D3Q19 kernel).
-template <class L, class Op, bool Les>
+/// Force = false drops the Guo terms at compile time (with a zero force they would still cost their
+/// arithmetic: IEEE products by 0.0f are not removable).
+template <class L, class Op, bool Les, bool Force = true>
 inline void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, float fy, float fz) {
+  if constexpr (!Force) fx = fy = fz = 0.0f;
   float drho, jx, jy, jz;
   moments<L>(fs, drho, jx, jy, jz);
   const float rho = 1.0f + drho;
@@ -111,17 +114,19 @@ inline void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, float
     const float tau0 = 1.0f / p.omega;
     omega = 2.0f / (tau0 + std::sqrt(tau0 * tau0 + p.les_k * q * inv_rho));  // [Hou96]
   }
-  const float uf = ux * fx + uy * fy + uz * fz;
+  const float uf = Force ? ux * fx + uy * fy + uz * fz : 0.0f;
 
   if constexpr (std::is_same_v<Op, Bgk>) {
     const float cf = 1.0f - 0.5f * omega;
     GYRO_UNROLL
     for (int i = 0; i < L::Q; ++i) {
       const float cu = cdot(L::cx(i), L::cy(i), L::cz(i), ux, uy, uz);
-      const float cF = cdot(L::cx(i), L::cy(i), L::cz(i), fx, fy, fz);
       const float feq = L::w(i) * (drho + rho * (3.0f * cu + 4.5f * cu * cu - u2));
-      const float s = L::w(i) * (3.0f * (cF - uf) + 9.0f * cu * cF);  // [Guo02 eq. 20]
-      fs[i] += omega * (feq - fs[i]) + cf * s;
+      fs[i] += omega * (feq - fs[i]);
+      if constexpr (Force) {
+        const float cF = cdot(L::cx(i), L::cy(i), L::cz(i), fx, fy, fz);
+        fs[i] += cf * L::w(i) * (3.0f * (cF - uf) + 9.0f * cu * cF);  // [Guo02 eq. 20]
+      }
     }
   } else {
     // TRT: ω+ acts on the even (symmetric) part, ω− on the odd part, with Λ fixed [Gin08].
@@ -129,15 +134,18 @@ inline void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, float
     const float om_m = 1.0f / (p.trt_lambda / (1.0f / om_p - 0.5f) + 0.5f);
     const float cf_p = 1.0f - 0.5f * om_p, cf_m = 1.0f - 0.5f * om_m;
     const float feq0 = L::w(0) * (drho - rho * u2);
-    fs[0] += om_p * (feq0 - fs[0]) - cf_p * L::w(0) * 3.0f * uf;
+    fs[0] += om_p * (feq0 - fs[0]);
+    if constexpr (Force) fs[0] -= cf_p * L::w(0) * 3.0f * uf;
     GYRO_UNROLL
     for (int i = 1; i < L::Q; i += 2) {
       const float cu = cdot(L::cx(i), L::cy(i), L::cz(i), ux, uy, uz);
-      const float cF = cdot(L::cx(i), L::cy(i), L::cz(i), fx, fy, fz);
       const float ep = L::w(i) * (drho + rho * (4.5f * cu * cu - u2)), em = L::w(i) * rho * 3.0f * cu;
       const float fp = 0.5f * (fs[i] + fs[i + 1]), fm = 0.5f * (fs[i] - fs[i + 1]);
-      const float sp = L::w(i) * (9.0f * cu * cF - 3.0f * uf), sm = L::w(i) * 3.0f * cF;
-      const float dp = om_p * (ep - fp) + cf_p * sp, dm = om_m * (em - fm) + cf_m * sm;
+      float dp = om_p * (ep - fp), dm = om_m * (em - fm);
+      if constexpr (Force) {
+        const float cF = cdot(L::cx(i), L::cy(i), L::cz(i), fx, fy, fz);
+        dp += cf_p * L::w(i) * (9.0f * cu * cF - 3.0f * uf), dm += cf_m * L::w(i) * 3.0f * cF;
+      }
       fs[i] += dp + dm;
       fs[i + 1] += dp - dm;
     }

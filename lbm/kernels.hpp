@@ -188,7 +188,7 @@ inline void macroscopic(const float (&fs)[L::Q], const float* force, float& rho,
 /// Every cell of the box is loaded and collided; cells with any flag bit set (solid or special) are
 /// not stored (masked stores), and SpecialStep updates them. Loading their slots is harmless: in
 /// esoteric pull no other cell touches them in this step.
-template <class L, class Op, bool Les, bool Odd>
+template <class L, class Op, bool Les, bool Odd, bool Force>
 struct BulkStep {
   float* f;
   const Flag* flags;
@@ -212,7 +212,7 @@ struct BulkStep {
       fs[q] = f[own_slot<Odd>(q) * N + n];
       fs[q + 1] = f[nb_slot<Odd>(q) * N + np];
     }
-    collide<L, Op, Les>(fs, p, p.force[0], p.force[1], p.force[2]);
+    collide<L, Op, Les, Force>(fs, p, p.force[0], p.force[1], p.force[2]);
     if (flags[n] == 0) {  // becomes masked stores: a skipped cell's slots stay as they are
       f[n] = fs[0];
       GYRO_UNROLL

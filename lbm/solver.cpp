@@ -350,10 +350,14 @@ void Solver<L, B>::step() {
   const Index* special = special_.data();
   const Index* forced = forced_cells_.data();
   const Index n_special = special_count_, n_forced = forced_count_;
+  const bool has_force = p.force[0] != 0.0f || p.force[1] != 0.0f || p.force[2] != 0.0f;
   dispatch(odd, [&]<class Op, bool Les, bool Odd>() {
     // every row, without its two end cells (they wrap in x and take the special path)
     const core::Box3 box{{g.nx > 1 ? 1 : 0, 0, 0}, {g.nx > 1 ? g.nx - 1 : 1, g.ny, g.nz}};
-    core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd>{f, flags, g, p});
+    if (has_force)
+      core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, true>{f, flags, g, p});
+    else
+      core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, false>{f, flags, g, p});
     core::for_each_index(
         backend, n_special,
         SpecialStep<L, Op, Les, Odd>{f, flags, special, false, g, p, walls_, open, sp, sparse});

@@ -25,7 +25,7 @@ double measure_copy_bandwidth_gb_s(int threads) {
 #pragma omp parallel for schedule(static)
   for (core::Index i = 0; i < n; ++i) pa[i] = 1.0f, pb[i] = 0.0f;
   double best = 1e30;
-  for (int r = 0; r < 5; ++r) {
+  for (int r = 0; r < 10; ++r) {
     const auto t0 = Clock::now();
 #pragma omp parallel for simd schedule(static)
     for (core::Index i = 0; i < n; ++i) pb[i] = pa[i];

@@ -27,7 +27,7 @@ struct BenchRow {
 };
 
 /// STREAM "copy" b[i] = a[i] on `threads` threads over 2 × 256 MiB; bytes counted as STREAM does
-/// (read + write, 8 B per float element). Best of 5.
+/// (read + write, 8 B per float element). Best of 10 (first touch done before timing).
 double measure_copy_bandwidth_gb_s(int threads);
 
 std::vector<BenchRow> run_bench(const BenchOptions& options);
