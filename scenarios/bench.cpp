@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <map>
@@ -84,10 +85,20 @@ std::vector<BenchRow> run_bench(const BenchOptions& o) {
       for (int t : o.threads) {
         const BenchRow r = lattice == "D3Q27" ? bench_one<lbm::D3Q27>(size, t, bandwidth[t], o.min_seconds)
                                               : bench_one<lbm::D3Q19>(size, t, bandwidth[t], o.min_seconds);
-        core::log_info("bench: {} {}^3 {} thread(s): {:.1f} MLUPS, {:.0f}% of the bandwidth limit", r.lattice,
-                       size, t, r.mlups, 100 * r.fraction_of_limit);
+        core::log_info("bench: {} {}^3 {} thread(s): {:.1f} MLUPS", r.lattice, size, t, r.mlups);
         rows.push_back(r);
       }
+  // The shared machine's bandwidth drifts (46–85 GB/s on 2 threads seen on one day): measure it again
+  // after the LBM runs and keep the higher figure, so the fraction of the limit is never flattered.
+  for (int t : o.threads) {
+    const double again = measure_copy_bandwidth_gb_s(t);
+    core::log_info("bench: copy bandwidth with {} thread(s) after the runs: {:.1f} GB/s", t, again);
+    bandwidth[t] = std::max(bandwidth[t], again);
+  }
+  for (auto& r : rows) {
+    r.bandwidth_gb_s = bandwidth[r.threads];
+    r.fraction_of_limit = r.mlups * 1e6 / (r.bandwidth_gb_s * 1e9 / r.bytes_per_cell);
+  }
   return rows;
 }
 
