@@ -2,10 +2,10 @@
 /// lbm/kernels.hpp — the per-cell kernels of one LBM step, as trivially copyable functors that the
 /// core backend launches (AMReX/Oceananigans habit). No virtual calls, exceptions or containers.
 ///
-///   BulkStep     interior cells whose flag byte is 0: affine neighbour offsets (no wrap), so the host
-///                backend vectorizes it with contiguous loads;
-///   SpecialStep  the sparse list of every other non-solid cell (domain edges with periodic wrap,
-///                bounce-back links, open far-field faces, sponge, sparse forces);
+///   BulkStep     cells whose flag byte is 0, every row but its two x ends: y/z wrap is resolved once
+///                per row, x neighbours are n ± 1, so the host backend vectorizes it with contiguous loads;
+///   SpecialStep  the sparse list of every other non-solid cell (x ends of the rows, bounce-back links,
+///                open far-field faces, sponge, sparse forces);
 ///   FacePrepass  macroscopic state next to each open face, read before the step (zero-gradient and
 ///                density extrapolation);
 ///   read_cell    pre-collision populations of any cell (sampling, diagnostics), walls included.
