@@ -1,6 +1,6 @@
 #pragma once
 /// lbm/bodies.hpp — voxelized solid bodies: a cell is solid when its centre lies inside the shape
-/// (staircase geometry; the half-way bounce-back wall sits half a link outside the solid cells).
+/// (the wall itself sits on the true surface by interpolated bounce-back, or half-way, see WallPlacement).
 /// Coordinates are lattice units, cell centres at integers.
 #include <array>
 #include <functional>
@@ -33,10 +33,15 @@ struct EllipsoidShape {
   bool contains(const Point3& p) const;
 };
 
+/// How the wall of a voxelized body is placed: on its true surface (interpolated bounce-back, second
+/// order on curved walls) or half a link outside the solid cells (staircase, first order).
+enum class WallPlacement { Surface, HalfWay };
+
 /// Mark the cells inside `inside` solid with `material`; returns the number of cells marked.
 /// Commit the geometry afterwards (Solver::commit_geometry, or the next step does it).
 template <class S>
-long voxelize(S& solver, const std::function<bool(const Point3&)>& inside, int material) {
+long voxelize(S& solver, const std::function<bool(const Point3&)>& inside, int material,
+              WallPlacement wall = WallPlacement::Surface) {
   const auto& g = solver.grid();
   long count = 0;
   for (int k = 0; k < g.nz; ++k)
@@ -46,14 +51,15 @@ long voxelize(S& solver, const std::function<bool(const Point3&)>& inside, int m
           solver.set_solid(i, j, k, material);
           ++count;
         }
+  if (wall == WallPlacement::Surface) solver.set_surface(material, inside);
   return count;
 }
 
 template <class S, class Shape>
-long voxelize(S& solver, const Shape& shape, int material) {
+long voxelize(S& solver, const Shape& shape, int material, WallPlacement wall = WallPlacement::Surface) {
   return voxelize(solver,
-                  std::function<bool(const Point3&)>([&](const Point3& p) { return shape.contains(p); }),
-                  material);
+                  std::function<bool(const Point3&)>([shape](const Point3& p) { return shape.contains(p); }),
+                  material, wall);
 }
 
 }  // namespace gyro::lbm

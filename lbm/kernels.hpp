@@ -14,56 +14,12 @@
 #include "core/backend.hpp"
 #include "lbm/collision.hpp"
 #include "lbm/flags.hpp"
+#include "lbm/grid.hpp"
 #include "lbm/lattice.hpp"
+#include "lbm/links.hpp"
 #include "lbm/streaming.hpp"
 
 namespace gyro::lbm {
-
-/// Grid geometry as kernels see it. Offsets along a dimension of size 1 are 0 (periodic onto itself).
-struct Grid {
-  int nx = 1, ny = 1, nz = 1;
-  Index n_cells = 0;
-  Index ox = 0, oy = 0, oz = 0;  // neighbour offsets per unit step in x, y, z
-
-  static Grid make(core::Extent3 e) {
-    Grid g;
-    g.nx = e.nx, g.ny = e.ny, g.nz = e.nz;
-    g.n_cells = e.cells();
-    g.ox = e.nx > 1 ? 1 : 0;
-    g.oy = e.ny > 1 ? Index(e.nx) : 0;
-    g.oz = e.nz > 1 ? Index(e.nx) * e.ny : 0;
-    return g;
-  }
-  Index linear(int i, int j, int k) const { return i + Index(nx) * (j + Index(ny) * k); }
-  void coords(Index n, int& i, int& j, int& k) const {
-    i = int(n % nx);
-    const Index r = n / nx;
-    j = int(r % ny);
-    k = int(r / ny);
-  }
-  static int wrap(int a, int n) { return a < 0 ? a + n : (a >= n ? a - n : a); }
-  Index neighbour(int i, int j, int k, int cx, int cy, int cz) const {
-    return linear(wrap(i + cx, nx), wrap(j + cy, ny), wrap(k + cz, nz));
-  }
-};
-
-/// Rigid motion of each solid material, lattice units: u_wall(x) = u + ω × (x − centre).
-struct WallMotion {
-  float u[kMaxMaterials][3] = {};
-  float omega[kMaxMaterials][3] = {};
-  float centre[kMaxMaterials][3] = {};
-  bool moving[kMaxMaterials] = {};
-
-  /// c · u_wall at the link midpoint x.
-  float c_dot_u(int m, float cx, float cy, float cz, float x, float y, float z) const {
-    if (!moving[m]) return 0.0f;
-    const float rx = x - centre[m][0], ry = y - centre[m][1], rz = z - centre[m][2];
-    const float ux = u[m][0] + omega[m][1] * rz - omega[m][2] * ry;
-    const float uy = u[m][1] + omega[m][2] * rx - omega[m][0] * rz;
-    const float uz = u[m][2] + omega[m][0] * ry - omega[m][1] * rx;
-    return cx * ux + cy * uy + cz * uz;
-  }
-};
 
 /// Far-field faces, in the order x−, x+, y−, y+, z−, z+.
 enum class FaceKind : int {
@@ -71,6 +27,8 @@ enum class FaceKind : int {
   Equilibrium = 1,  // f = feq(ρ∞, u∞)
   Inflow = 2,       // velocity inlet: u = u∞ (+ profile), ρ from the inner neighbour
   Outflow = 3,      // pressure outlet: ρ = ρ∞, u zero-gradient from the inner neighbour
+  FarField = 4,     // the aircraft frame's far field: Inflow where u∞ enters the domain, else Outflow,
+                    // chosen again every step from the sign of u∞·n (kernels see only 1–3)
 };
 
 struct OpenFaces {
@@ -125,13 +83,19 @@ struct SparseForces {
   }
 };
 
-/// Pre-collision populations of cell (i, j, k) at a step of parity Odd, with wrap and bounce-back.
+/// Pre-collision populations of cell (i, j, k) at a step of parity Odd, with wrap; the populations
+/// that come back from walls are the ones LinkPrepass left in links.incoming.
 template <class L, bool Odd>
-inline void read_cell(const float* f, const Flag* flags, const Grid& g, const WallMotion& walls, int i, int j,
+inline void read_cell(const float* f, const Flag* flags, const Grid& g, const WallLinks& links, int i, int j,
                       int k, float (&fs)[L::Q]) {
   const Index N = g.n_cells;
   const Index n = g.linear(i, j, k);
   const bool near = (flags[n] & kNearSolid) != 0;
+  const float* in = nullptr;
+  if (near) {
+    const Index m = links.find(n);
+    if (m >= 0) in = links.incoming + m * L::Q;
+  }
   fs[0] = f[n];
   GYRO_UNROLL
   for (int q = 1; q < L::Q; q += 2) {
@@ -139,21 +103,9 @@ inline void read_cell(const float* f, const Flag* flags, const Grid& g, const Wa
     const Index np = g.neighbour(i, j, k, cx, cy, cz);
     fs[q] = f[own_slot<Odd>(q) * N + n];
     fs[q + 1] = f[nb_slot<Odd>(q) * N + np];
-    if (near) {
-      const Flag fp = flags[np];
-      if (flag_type(fp) == kSolid) {
-        // wall at n + c_q/2; f_{q+1} = f*_q − 6 w_q c_q·u_w
-        const float cu = walls.c_dot_u(flag_material(fp), float(cx), float(cy), float(cz), i + 0.5f * cx,
-                                       j + 0.5f * cy, k + 0.5f * cz);
-        fs[q + 1] = f[own_slot<Odd>(q) * N + np] - 6.0f * L::w(q) * cu;
-      }
-      const Index nm = g.neighbour(i, j, k, -cx, -cy, -cz);
-      const Flag fm = flags[nm];
-      if (flag_type(fm) == kSolid) {
-        const float cu = walls.c_dot_u(flag_material(fm), float(cx), float(cy), float(cz), i - 0.5f * cx,
-                                       j - 0.5f * cy, k - 0.5f * cz);
-        fs[q] = f[nb_slot<Odd>(q) * N + n] + 6.0f * L::w(q) * cu;
-      }
+    if (in) {
+      if (flag_type(flags[np]) == kSolid) fs[q + 1] = in[q];  // link q ends in a wall
+      if (flag_type(flags[g.neighbour(i, j, k, -cx, -cy, -cz)]) == kSolid) fs[q] = in[q + 1];
     }
   }
 }
@@ -237,7 +189,7 @@ struct SpecialStep {
   bool forced_list;
   Grid g;
   CollisionParams p;
-  WallMotion walls;
+  WallLinks links;
   OpenFaces open;
   Sponge sponge;
   SparseForces sparse;
@@ -250,7 +202,7 @@ struct SpecialStep {
     int i, j, k;
     g.coords(n, i, j, k);
     float fs[L::Q];
-    read_cell<L, Odd>(f, flags, g, walls, i, j, k, fs);
+    read_cell<L, Odd>(f, flags, g, links, i, j, k, fs);
 
     if (flag_type(fl) == kOpen) {
       Index plane = 0;
@@ -265,7 +217,11 @@ struct SpecialStep {
             ux += pr[0], uy += pr[1], uz += pr[2];
           }
         } else if (open.kind[face] == int(FaceKind::Outflow)) {
-          ux = s[1], uy = s[2], uz = s[3];
+          // zero gradient of u from the inner cell. The populations written here are post-collision
+          // ones; the inner cell's carry u + F/(2ρ) after its collision (Guo), so the face matches
+          // that — without the term an accelerating frame lags at the faces
+          const float half = 0.5f / rho;
+          ux = s[1] + p.force[0] * half, uy = s[2] + p.force[1] * half, uz = s[3] + p.force[2] * half;
         }
       }
       equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
@@ -316,7 +272,7 @@ struct FacePrepass {
   const Flag* flags;
   const Index* entries;
   Grid g;
-  WallMotion walls;
+  WallLinks links;
   OpenFaces open;
   float force[3];
 
@@ -339,7 +295,7 @@ struct FacePrepass {
     // one cell inwards along every open axis the cell touches
     i = clamp_open(i, g.nx, 0), j = clamp_open(j, g.ny, 1), k = clamp_open(k, g.nz, 2);
     float fs[L::Q];
-    read_cell<L, Odd>(f, flags, g, walls, i, j, k, fs);
+    read_cell<L, Odd>(f, flags, g, links, i, j, k, fs);
     float rho, ux, uy, uz;
     macroscopic<L>(fs, force, rho, ux, uy, uz);
     float* s = open.state + 4 * (open.offset[face] + plane);

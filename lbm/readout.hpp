@@ -15,6 +15,26 @@ struct FlagUpdate {
   void operator()(Index m) const { flags[cells[m]] = values[m]; }
 };
 
+/// Equilibrium populations from (ρ, u) = state[4m..4m+3] written into cells[m] as if stored by the
+/// last step (parity LastOdd): what the cell sends to its neighbours next step. Its incoming slots are
+/// left as they are (for a cell the ground has just uncovered, they hold what the fluid sent into it).
+template <class L, bool LastOdd>
+struct RefillKernel {
+  float* f;
+  const Index* cells;
+  const float* state;
+  Grid g;
+
+  void operator()(Index m) const {
+    int i, j, k;
+    g.coords(cells[m], i, j, k);
+    const float* s = state + 4 * m;
+    float fs[L::Q];
+    equilibrium<L>(s[0] - 1.0f, s[1], s[2], s[3], fs);
+    write_cell<L, LastOdd>(f, g, i, j, k, fs);
+  }
+};
+
 /// ρ, u at cells[m] (or at cell m when cells is null) into out[4m..4m+3].
 template <class L, bool Odd>
 struct MacroKernel {
@@ -23,7 +43,7 @@ struct MacroKernel {
   const Index* cells;
   float* out;
   Grid g;
-  WallMotion walls;
+  WallLinks links;
   float force[3];
 
   void operator()(Index m) const {
@@ -36,18 +56,18 @@ struct MacroKernel {
     int i, j, k;
     g.coords(n, i, j, k);
     float fs[L::Q];
-    read_cell<L, Odd>(f, flags, g, walls, i, j, k, fs);
+    read_cell<L, Odd>(f, flags, g, links, i, j, k, fs);
     macroscopic<L>(fs, force, o[0], o[1], o[2], o[3]);
   }
 };
 
 /// δρ = Σ fs of a non-solid cell (pre-collision state, bounce-back applied), in double.
 template <class L, bool Odd>
-inline double cell_drho(const float* f, const Flag* flags, const Grid& g, const WallMotion& walls, Index n) {
+inline double cell_drho(const float* f, const Flag* flags, const Grid& g, const WallLinks& links, Index n) {
   int i, j, k;
   g.coords(n, i, j, k);
   float fs[L::Q];
-  read_cell<L, Odd>(f, flags, g, walls, i, j, k, fs);
+  read_cell<L, Odd>(f, flags, g, links, i, j, k, fs);
   double drho = 0.0;
   for (int q = 0; q < L::Q; ++q) drho += double(fs[q]);
   return drho;
@@ -59,11 +79,11 @@ struct HealthKernel {
   const float* f;
   const Flag* flags;
   Grid g;
-  WallMotion walls;
+  WallLinks links;
 
   double operator()(Index n) const {
     if (flag_type(flags[n]) == kSolid) return 0.0;
-    const double drho = cell_drho<L, Odd>(f, flags, g, walls, n);
+    const double drho = cell_drho<L, Odd>(f, flags, g, links, n);
     if (!(drho == drho) || std::fabs(drho) > 1e30) return 1e300;
     return std::fabs(drho);
   }
@@ -75,50 +95,70 @@ struct MassKernel {
   const float* f;
   const Flag* flags;
   Grid g;
-  WallMotion walls;
+  WallLinks links;
 
   double operator()(Index n) const {
     if (flag_type(flags[n]) == kSolid) return 0.0;
-    return 1.0 + cell_drho<L, Odd>(f, flags, g, walls, n);
+    return 1.0 + cell_drho<L, Odd>(f, flags, g, links, n);
   }
 };
 
-/// Momentum exchange over the links from the near-solid cells into solids of one material, using the
-/// post-collision populations of the last step (parity LastOdd) and the bounce-back rule:
-/// F_link = c_d (f*_d + f_d̄) = c_d (2 f*_d − 6 w_d c_d·u_w)  [Ladd 1994].
+/// Momentum exchange over the wall links into solids of one material, from the post-collision
+/// populations of the last step (parity LastOdd) and what came back from the wall:
+/// F_link = c_d (f*_d + f_d̄) [Ladd 1994], applied at the wall point n + q c_d.
 template <class L, bool LastOdd>
 struct MomentumExchange {
   const float* f;
   const Flag* flags;
-  const Index* cells;
+  WallLinks links;
   Grid g;
-  WallMotion walls;
   int material;
   double ref[3];
 
   void operator()(Index m, double (&o)[6]) const {
-    const Index N = g.n_cells;
-    const Index n = cells[m];
+    const Index n = links.cells[m];
     int i, j, k;
     g.coords(n, i, j, k);
-    for (int q = 1; q < L::Q; q += 2) {
-      const int cx = L::cx(q), cy = L::cy(q), cz = L::cz(q);
-      for (int side = 0; side < 2; ++side) {
-        const int s = side == 0 ? 1 : -1;  // link direction d = s c_q
-        const Index nb = g.neighbour(i, j, k, s * cx, s * cy, s * cz);
-        const Flag fb = flags[nb];
-        if (flag_type(fb) != kSolid || flag_material(fb) != material) continue;
-        // post-collision f_d stored at (n + c_q, nb_slot) for d = q, at (n, own_slot) for d = q + 1
-        const float fstar = side == 0 ? f[nb_slot<LastOdd>(q) * N + nb] : f[own_slot<LastOdd>(q) * N + n];
-        const float x = i + 0.5f * s * cx, y = j + 0.5f * s * cy, z = k + 0.5f * s * cz;
-        const float cu = walls.c_dot_u(material, float(s * cx), float(s * cy), float(s * cz), x, y, z);
-        const double mag = 2.0 * (double(fstar) + L::w(q)) - 6.0 * L::w(q) * cu;
-        const double fx = mag * s * cx, fy = mag * s * cy, fz = mag * s * cz;
-        const double rx = x - ref[0], ry = y - ref[1], rz = z - ref[2];
-        o[0] += fx, o[1] += fy, o[2] += fz;
-        o[3] += ry * fz - rz * fy, o[4] += rz * fx - rx * fz, o[5] += rx * fy - ry * fx;
-      }
+    for (int d = 1; d < L::Q; ++d) {
+      const int cx = L::cx(d), cy = L::cy(d), cz = L::cz(d);
+      const Flag fb = flags[g.neighbour(i, j, k, cx, cy, cz)];
+      if (flag_type(fb) != kSolid || flag_material(fb) != material) continue;
+      const float fstar = f[post_slot<L, LastOdd>(g, i, j, k, n, d)];
+      const float back = links.incoming[m * L::Q + d];
+      const double q = links.fraction(m, d, material, k, L::Q);
+      const double mag = double(fstar) + double(back) + 2.0 * L::w(d);  // shifted populations
+      const double fx = mag * cx, fy = mag * cy, fz = mag * cz;
+      const double rx = i + q * cx - ref[0], ry = j + q * cy - ref[1], rz = k + q * cz - ref[2];
+      o[0] += fx, o[1] += fy, o[2] += fz;
+      o[3] += ry * fz - rz * fy, o[4] += rz * fx - rx * fz, o[5] += rx * fy - ry * fx;
     }
+  }
+};
+
+/// Per near-solid cell: the momentum-exchange force of its links into `material`, relative to fluid
+/// at rest at ρ = 1 (the weights' part 2 w_d c_d of every link is left out, so a footprint reads as
+/// gauge pressure), into out[3m..3m+2].
+template <class L, bool LastOdd>
+struct CellWallForce {
+  const float* f;
+  const Flag* flags;
+  WallLinks links;
+  Grid g;
+  int material;
+  float* out;
+
+  void operator()(Index m) const {
+    const Index n = links.cells[m];
+    int i, j, k;
+    g.coords(n, i, j, k);
+    float o[3] = {0, 0, 0};
+    for (int d = 1; d < L::Q; ++d) {
+      const Flag fb = flags[g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d))];
+      if (flag_type(fb) != kSolid || flag_material(fb) != material) continue;
+      const float mag = f[post_slot<L, LastOdd>(g, i, j, k, n, d)] + links.incoming[m * L::Q + d];
+      o[0] += mag * float(L::cx(d)), o[1] += mag * float(L::cy(d)), o[2] += mag * float(L::cz(d));
+    }
+    out[3 * m] = o[0], out[3 * m + 1] = o[1], out[3 * m + 2] = o[2];
   }
 };
 

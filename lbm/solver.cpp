@@ -90,6 +90,12 @@ OpenFaces Solver<L, B>::open_faces() const {
   OpenFaces o;
   for (int f = 0; f < 6; ++f) {
     o.kind[f] = int(cfg_.faces[f]);
+    if (cfg_.faces[f] == FaceKind::FarField) {
+      // outward normal of face f is ±e_(f/2): u∞ enters through it when u∞·n < 0
+      const double un = (f & 1) ? cfg_.u_inf[f / 2] : -cfg_.u_inf[f / 2];
+      o.kind[f] = int(un < 0.0 ? FaceKind::Inflow : FaceKind::Outflow);
+    }
+    if (f == 4 && ground_layers_ > 0) o.kind[f] = int(FaceKind::Periodic);  // under the ground
     o.offset[f] = face_offset_[f];
     o.any = o.any || o.kind[f] != 0;
   }
@@ -103,6 +109,67 @@ OpenFaces Solver<L, B>::open_faces() const {
 template <class L, class B>
 Sponge Solver<L, B>::sponge() const {
   return Sponge{cfg_.sponge_cells, float(cfg_.sponge_strength)};
+}
+
+template <class L, class B>
+WallLinks Solver<L, B>::links() const {
+  return WallLinks{near_solid_.data(), link_q_.data(), link_in_.data(), near_solid_count_, ground_};
+}
+
+template <class L, class B>
+void Solver<L, B>::refresh_links() const {
+  links_stale_ = false;
+  if (near_solid_count_ == 0) return;
+  // the state in memory is that after the step before steps_ (initialize stores it as an odd one)
+  const bool last_odd = (steps_ % 2) == 0;
+  auto run = [&]<bool LastOdd>() {
+    LinkPrepass<L, LastOdd> k{f_.data(), flags_.data(), links(), link_in_.data(), grid_, walls_};
+    core::for_each_index(B{}, near_solid_count_, k);
+  };
+  if (last_odd)
+    run.template operator()<true>();
+  else
+    run.template operator()<false>();
+}
+
+template <class L, class B>
+void Solver<L, B>::compute_link_fractions(const std::vector<Index>& near) {
+  const Grid& g = grid_;
+  std::vector<float> q(near.size() * L::Q, 0.5f);
+  for (std::size_t m = 0; m < near.size(); ++m) {
+    int i, j, k;
+    g.coords(near[m], i, j, k);
+    for (int d = 1; d < L::Q; ++d) {
+      const Flag fb = flags_host_[std::size_t(g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d)))];
+      if (flag_type(fb) != kSolid) continue;
+      const auto& inside = surfaces_[std::size_t(flag_material(fb))];
+      if (!inside) continue;
+      // bisection on t in (0, 1] for the first point inside along x_n + t c_d (x_n is outside)
+      const std::array<double, 3> x{double(i), double(j), double(k)};
+      const std::array<double, 3> c{double(L::cx(d)), double(L::cy(d)), double(L::cz(d))};
+      auto at = [&](double t) {
+        return std::array<double, 3>{x[0] + t * c[0], x[1] + t * c[1], x[2] + t * c[2]};
+      };
+      if (inside(at(0.0)) || !inside(at(1.0))) continue;  // voxel and surface disagree: half-way
+      double lo = 0.0, hi = 1.0;
+      for (int it = 0; it < 30; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (inside(at(mid)) ? hi : lo) = mid;
+      }
+      q[m * L::Q + std::size_t(d)] = float(0.5 * (lo + hi));
+    }
+  }
+  link_q_ = core::Buffer<float, B>(Index(q.size()));
+  link_q_.copy_from_host(q.data(), Index(q.size()));
+  link_in_ = core::Buffer<float, B>(Index(q.size()));
+}
+
+template <class L, class B>
+void Solver<L, B>::set_surface(int material, std::function<bool(const std::array<double, 3>&)> inside) {
+  if (material < 0 || material >= kMaxMaterials)
+    throw ConfigError(fmt("solver: material {}; allowed: 0 … {}", material, kMaxMaterials - 1));
+  surfaces_[std::size_t(material)] = std::move(inside);
+  geometry_committed_ = false;
 }
 
 template <class L, class B>
@@ -129,7 +196,12 @@ void Solver<L, B>::commit_geometry() {
   const Grid& g = grid_;
   const int n[3] = {g.nx, g.ny, g.nz};
   bool open[6];
-  for (int f = 0; f < 6; ++f) open[f] = cfg_.faces[f] != FaceKind::Periodic;
+  bool absorbs[6];  // faces with a sponge in front: outflows and far fields not under the ground
+  for (int f = 0; f < 6; ++f) {
+    open[f] = cfg_.faces[f] != FaceKind::Periodic;
+    absorbs[f] = cfg_.faces[f] == FaceKind::Outflow || cfg_.faces[f] == FaceKind::FarField;
+  }
+  if (ground_layers_ > 0) absorbs[4] = false;
 
   std::vector<Index> special, near;
   for (int k = 0; k < g.nz; ++k)
@@ -145,8 +217,8 @@ void Solver<L, B>::commit_geometry() {
           if (a == 0 && n[a] > 1 && (x[a] == 0 || x[a] == n[a] - 1)) fl |= kEdge;  // x-row ends only
           if (open[2 * a] && x[a] == 0) fl = Flag((fl & ~kTypeMask) | kOpen);
           if (open[2 * a + 1] && x[a] == n[a] - 1) fl = Flag((fl & ~kTypeMask) | kOpen);
-          if (cfg_.faces[2 * a] == FaceKind::Outflow) dist = std::min(dist, x[a]);
-          if (cfg_.faces[2 * a + 1] == FaceKind::Outflow) dist = std::min(dist, n[a] - 1 - x[a]);
+          if (absorbs[2 * a]) dist = std::min(dist, x[a]);
+          if (absorbs[2 * a + 1]) dist = std::min(dist, n[a] - 1 - x[a]);
         }
         if (flag_type(fl) == kFluid && dist < cfg_.sponge_cells) fl |= kSponge;
         for (int q = 1; q < L::Q; ++q) {
@@ -172,6 +244,7 @@ void Solver<L, B>::commit_geometry() {
   near_solid_count_ = Index(near.size());
   near_solid_ = core::Buffer<Index, B>(near_solid_count_);
   near_solid_.copy_from_host(near.data(), near_solid_count_);
+  compute_link_fractions(near);
 
   // face planes of the open faces that need the neighbour state
   std::vector<Index> entries;
@@ -200,6 +273,7 @@ void Solver<L, B>::commit_geometry() {
   face_entries_ = core::Buffer<Index, B>(face_entry_count_);
   face_entries_.copy_from_host(entries.data(), face_entry_count_);
   geometry_committed_ = true;
+  refresh_links();
 }
 
 template <class L, class B>
@@ -215,6 +289,7 @@ void Solver<L, B>::set_wall_motion(int material, std::array<double, 3> u, std::a
     moving = moving || u[a] != 0.0 || omega[a] != 0.0;
   }
   walls_.moving[material] = moving;
+  links_stale_ = true;
 }
 
 template <class L, class B>
@@ -265,6 +340,7 @@ void Solver<L, B>::initialize(
       }
   f_.copy_from_host(host.data(), Index(host.size()));
   steps_ = 0;
+  refresh_links();
 }
 
 template <class L, class B>
@@ -323,8 +399,105 @@ void Solver<L, B>::set_far_field(double rho, std::array<double, 3> u) {
 }
 
 template <class L, class B>
+void Solver<L, B>::set_frame(std::array<double, 3> u_inf, std::array<double, 3> a_frame) {
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(u_inf[a]) || !std::isfinite(a_frame[a]))
+      throw ConfigError("solver: set_frame with a non-finite far-field velocity or acceleration");
+  cfg_.u_inf = u_inf;
+  set_uniform_force({-cfg_.rho_inf * a_frame[0], -cfg_.rho_inf * a_frame[1], -cfg_.rho_inf * a_frame[2]});
+}
+
+template <class L, class B>
+void Solver<L, B>::set_ground(double z, std::array<double, 3> u, int material) {
+  if (material < 1 || material >= kMaxMaterials)
+    throw ConfigError(fmt("solver: ground material {}; allowed: 1 … {}", material, kMaxMaterials - 1));
+  if (ground_.material >= 0 && material != ground_.material && ground_layers_ > 0)
+    throw ConfigError(fmt("solver: ground material changed from {} to {} while the ground is in the domain",
+                          ground_.material, material));
+  if (!std::isfinite(z) || !std::isfinite(u[0]) || !std::isfinite(u[1]) || !std::isfinite(u[2]))
+    throw ConfigError(
+        fmt("solver: set_ground with z = {}, u = ({}, {}, {}); allowed: finite values", z, u[0], u[1], u[2]));
+  const Grid& g = grid_;
+  ground_.material = material;
+  ground_.z = float(z);
+  for (int a = 0; a < 3; ++a) walls_.u[material][a] = float(u[a]), walls_.omega[material][a] = 0.0f;
+  walls_.moving[material] = u[0] != 0.0 || u[1] != 0.0 || u[2] != 0.0;
+
+  const int layers = z < 0.0 ? 0 : int(std::min<double>(g.nz, std::floor(z) + 1.0));
+  if (layers == ground_layers_) {
+    links_stale_ = true;  // the next step (or readout) recomputes them once, however often this is called
+    return;
+  }
+  const double before = total_mass();
+  std::vector<Index> uncovered;
+  std::vector<Macro> state;
+  if (layers < ground_layers_) {
+    // falling: refill from the first fluid layer above the old ground, with the velocity interpolated
+    // linearly between the wall (at z) and that layer
+    const int src = ground_layers_;
+    std::vector<Macro> above;
+    if (src < g.nz) {
+      std::vector<Index> cells;
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) cells.push_back(g.linear(i, j, src));
+      above = macroscopic(cells);
+    }
+    for (int k = layers; k < ground_layers_; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) {
+          const Flag fl = flags_host_[std::size_t(g.linear(i, j, k))];
+          if (flag_type(fl) != kSolid || flag_material(fl) != material) continue;
+          set_fluid(i, j, k);
+          Macro m{float(cfg_.rho_inf), float(cfg_.u_inf[0]), float(cfg_.u_inf[1]), float(cfg_.u_inf[2])};
+          if (!above.empty()) m = above[std::size_t(i + g.nx * j)];
+          const double t = std::clamp((k - z) / (src - z), 0.0, 1.0);
+          m.ux = float(u[0] + t * (m.ux - u[0])), m.uy = float(u[1] + t * (m.uy - u[1])),
+          m.uz = float(u[2] + t * (m.uz - u[2]));
+          uncovered.push_back(g.linear(i, j, k));
+          state.push_back(m);
+        }
+  } else {
+    std::vector<Index> covered;
+    for (int k = ground_layers_; k < layers; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i)
+          if (!is_solid(i, j, k)) {
+            set_solid(i, j, k, material);
+            covered.push_back(g.linear(i, j, k));
+          }
+    for (const Macro& m : macroscopic(covered)) ground_mass_.expected -= m.rho;
+  }
+  for (const Macro& m : state) ground_mass_.expected += m.rho;
+  ground_layers_ = layers;
+  commit_geometry();
+  refill(uncovered, state);
+  ground_mass_.measured += total_mass() - before;
+}
+
+template <class L, class B>
+void Solver<L, B>::refill(const std::vector<Index>& cells, const std::vector<Macro>& state) {
+  const Index count = Index(cells.size());
+  if (count == 0) return;
+  core::Buffer<Index, B> dev_cells(count);
+  dev_cells.copy_from_host(cells.data(), count);
+  core::Buffer<float, B> dev_state(4 * count);
+  dev_state.copy_from_host(reinterpret_cast<const float*>(state.data()), 4 * count);
+  const bool last_odd = (steps_ % 2) == 0;
+  auto run = [&]<bool LastOdd>() {
+    core::for_each_index(B{}, count,
+                         RefillKernel<L, LastOdd>{f_.data(), dev_cells.data(), dev_state.data(), grid_});
+  };
+  if (last_odd)
+    run.template operator()<true>();
+  else
+    run.template operator()<false>();
+  refresh_links();
+}
+
+template <class L, class B>
 void Solver<L, B>::step() {
   if (!geometry_committed_) commit_geometry();
+  if (links_stale_) refresh_links();
   const bool odd = (steps_ % 2) == 1;
   const CollisionParams p = collision_params();
   const OpenFaces open = open_faces();
@@ -336,7 +509,7 @@ void Solver<L, B>::step() {
   if (face_entry_count_ > 0) {
     const Index* entries = face_entries_.data();
     auto pre = [&]<bool Odd>() {
-      FacePrepass<L, Odd> k{f, flags, entries, g, walls_, open, {p.force[0], p.force[1], p.force[2]}};
+      FacePrepass<L, Odd> k{f, flags, entries, g, links(), open, {p.force[0], p.force[1], p.force[2]}};
       core::for_each_index(backend, face_entry_count_, k);
     };
     if (odd)
@@ -350,6 +523,7 @@ void Solver<L, B>::step() {
   const Index* special = special_.data();
   const Index* forced = forced_cells_.data();
   const Index n_special = special_count_, n_forced = forced_count_;
+  const WallLinks wl = links();
   const bool has_force = p.force[0] != 0.0f || p.force[1] != 0.0f || p.force[2] != 0.0f;
   dispatch(odd, [&]<class Op, bool Les, bool Odd>() {
     // every row, without its two end cells (they wrap in x and take the special path)
@@ -358,19 +532,19 @@ void Solver<L, B>::step() {
       core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, true>{f, flags, g, p});
     else
       core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, false>{f, flags, g, p});
-    core::for_each_index(
-        backend, n_special,
-        SpecialStep<L, Op, Les, Odd>{f, flags, special, false, g, p, walls_, open, sp, sparse});
-    core::for_each_index(
-        backend, n_forced,
-        SpecialStep<L, Op, Les, Odd>{f, flags, forced, true, g, p, walls_, open, sp, sparse});
+    core::for_each_index(backend, n_special,
+                         SpecialStep<L, Op, Les, Odd>{f, flags, special, false, g, p, wl, open, sp, sparse});
+    core::for_each_index(backend, n_forced,
+                         SpecialStep<L, Op, Les, Odd>{f, flags, forced, true, g, p, wl, open, sp, sparse});
   });
   ++steps_;
+  links_stale_ = true;  // refreshed once, by the next step or readout (after any set_ground in between)
   if (cfg_.watchdog_every > 0 && steps_ % cfg_.watchdog_every == 0) check_health();
 }
 
 template <class L, class B>
 void Solver<L, B>::macroscopic_into(const Index* cells, Index count, float* out) const {
+  if (links_stale_) refresh_links();
   const bool odd = (steps_ % 2) == 1;
   auto run = [&]<bool Odd>() {
     MacroKernel<L, Odd> k{f_.data(),
@@ -378,7 +552,7 @@ void Solver<L, B>::macroscopic_into(const Index* cells, Index count, float* out)
                           cells,
                           out,
                           grid_,
-                          walls_,
+                          links(),
                           {uniform_force_[0], uniform_force_[1], uniform_force_[2]}};
     core::for_each_index(B{}, count, k);
   };
@@ -472,17 +646,13 @@ std::vector<Macro> Solver<L, B>::slice(int axis, int index) const {
 
 template <class L, class B>
 BodyLoads Solver<L, B>::body_loads(int material, std::array<double, 3> reference) const {
+  if (links_stale_) refresh_links();
   BodyLoads out;
   if (steps_ == 0 || near_solid_count_ == 0) return out;
   const bool last_odd = ((steps_ - 1) % 2) == 1;
   auto run = [&]<bool LastOdd>() {
-    MomentumExchange<L, LastOdd> k{f_.data(),
-                                   flags_.data(),
-                                   near_solid_.data(),
-                                   grid_,
-                                   walls_,
-                                   material,
-                                   {reference[0], reference[1], reference[2]}};
+    MomentumExchange<L, LastOdd> k{f_.data(), flags_.data(), links(),
+                                   grid_,     material,      {reference[0], reference[1], reference[2]}};
     return core::reduce_sum6(B{}, near_solid_count_, k);
   };
   const core::Sum6 s = last_odd ? run.template operator()<true>() : run.template operator()<false>();
@@ -491,20 +661,57 @@ BodyLoads Solver<L, B>::body_loads(int material, std::array<double, 3> reference
 }
 
 template <class L, class B>
+typename Solver<L, B>::GroundLoads Solver<L, B>::ground_loads() const {
+  if (links_stale_) refresh_links();
+  const Grid& g = grid_;
+  GroundLoads out;
+  out.pressure.assign(std::size_t(g.nx) * std::size_t(g.ny), 0.0f);
+  if (steps_ == 0 || near_solid_count_ == 0 || ground_layers_ == 0) return out;
+  core::Buffer<float, B> dev(3 * near_solid_count_);
+  const bool last_odd = ((steps_ - 1) % 2) == 1;
+  auto run = [&]<bool LastOdd>() {
+    CellWallForce<L, LastOdd> k{f_.data(), flags_.data(), links(), grid_, ground_.material, dev.data()};
+    core::for_each_index(B{}, near_solid_count_, k);
+  };
+  if (last_odd)
+    run.template operator()<true>();
+  else
+    run.template operator()<false>();
+  std::vector<float> cell_force(std::size_t(3 * near_solid_count_));
+  dev.copy_to_host(cell_force.data(), 3 * near_solid_count_);
+  std::vector<Index> near(static_cast<std::size_t>(near_solid_count_));
+  near_solid_.copy_to_host(near.data(), near_solid_count_);
+  // the rest state at ρ = 1 is already out; the far field's own pressure (ρ∞ − 1)/3 is taken off too
+  const double p_inf = (cfg_.rho_inf - 1.0) / 3.0;
+  for (std::size_t m = 0; m < near.size(); ++m) {
+    int i, j, k;
+    g.coords(near[m], i, j, k);
+    if (k != ground_layers_) continue;  // a body's cell that happens to touch ground material
+    const double p = -double(cell_force[3 * m + 2]) - p_inf;
+    out.pressure[std::size_t(i + g.nx * j)] = float(p);
+    out.force[0] += cell_force[3 * m], out.force[1] += cell_force[3 * m + 1];
+    out.force[2] -= p;
+  }
+  return out;
+}
+
+template <class L, class B>
 double Solver<L, B>::total_mass() const {
+  if (links_stale_) refresh_links();
   const bool odd = (steps_ % 2) == 1;
   auto run = [&]<bool Odd>() {
-    return core::reduce_sum(B{}, grid_.n_cells, MassKernel<L, Odd>{f_.data(), flags_.data(), grid_, walls_});
+    return core::reduce_sum(B{}, grid_.n_cells, MassKernel<L, Odd>{f_.data(), flags_.data(), grid_, links()});
   };
   return odd ? run.template operator()<true>() : run.template operator()<false>();
 }
 
 template <class L, class B>
 void Solver<L, B>::check_health() const {
+  if (links_stale_) refresh_links();
   const bool odd = (steps_ % 2) == 1;
   auto run = [&]<bool Odd>() {
     return core::reduce_max(B{}, grid_.n_cells,
-                            HealthKernel<L, Odd>{f_.data(), flags_.data(), grid_, walls_});
+                            HealthKernel<L, Odd>{f_.data(), flags_.data(), grid_, links()});
   };
   const double worst = odd ? run.template operator()<true>() : run.template operator()<false>();
   const double band = std::min(1.0 - cfg_.watchdog_rho_min, cfg_.watchdog_rho_max - 1.0);

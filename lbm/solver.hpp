@@ -69,6 +69,38 @@ class Solver {
   void commit_geometry();
   void set_wall_motion(int material, std::array<double, 3> u, std::array<double, 3> omega = {0, 0, 0},
                        std::array<double, 3> centre = {0, 0, 0});
+  /// The true surface of a material's solid cells (inside test in lattice coordinates): its links
+  /// get interpolated bounce-back with the wall fraction found by bisection along each link. Without
+  /// one the wall is half-way (q = ½). Takes effect at the next commit_geometry.
+  void set_surface(int material, std::function<bool(const std::array<double, 3>&)> inside);
+
+  // --- the aircraft frame -------------------------------------------------------------------------
+  /// Far field u∞ and frame acceleration a (lattice units): the uniform body force −ρ∞ a keeps the
+  /// physics inertial in the accelerating frame. Cheap: call it every step.
+  void set_frame(std::array<double, 3> u_inf, std::array<double, 3> a_frame);
+  /// Ground plane z = z_g (lattice coordinates, cell centres at integers) of `material`, moving at u.
+  /// Cells with centre at or below z_g are solid; the links that cross the plane get interpolated
+  /// bounce-back with q = k − z_g. Moving it within a cell costs nothing; crossing a cell centre
+  /// changes a layer of cells (refilled from the fluid above, or removed), and the mass this adds or
+  /// removes is kept in ground_mass_change(). Below z = 0 the ground has left the domain and the z−
+  /// face is the far field it was configured as.
+  void set_ground(double z, std::array<double, 3> u, int material = kMaxMaterials - 1);
+  int ground_layers() const { return ground_layers_; }
+  /// Mass budget of the ground's layer changes so far: `measured` is Σ (domain mass after − before),
+  /// `expected` the mass of the cells refilled minus that of the cells covered. Their difference is
+  /// what the refill rule itself created or lost.
+  struct GroundMassBudget {
+    double measured = 0.0, expected = 0.0;
+  };
+  GroundMassBudget ground_mass_budget() const { return ground_mass_; }
+  /// What the fluid does to the ground over the last step (momentum exchange), as gauge loads
+  /// relative to the far-field pressure ρ∞ c_s²: `pressure` holds p − p∞ under each (i, j) column
+  /// (nx·ny values, i fastest; 0 where no fluid touches the ground), `force` the total.
+  struct GroundLoads {
+    std::array<double, 3> force{0, 0, 0};
+    std::vector<float> pressure;
+  };
+  GroundLoads ground_loads() const;
   /// Velocity added to u∞ on an Inflow face, per face cell (i, j, k) (e.g. a parabolic profile).
   void set_inflow_profile(int face, const std::function<std::array<double, 3>(int, int, int)>& profile);
 
@@ -114,6 +146,12 @@ class Solver {
   void macroscopic_into(const Index* cells, Index count, float* out) const;
   OpenFaces open_faces() const;
   Sponge sponge() const;
+  WallLinks links() const;
+  /// Recompute what comes back from the walls (LinkPrepass) from the present state. Const because
+  /// the links are a cache of the state: readouts refresh them when a wall has moved since.
+  void refresh_links() const;
+  void compute_link_fractions(const std::vector<Index>& near);
+  void refill(const std::vector<Index>& cells, const std::vector<Macro>& state);
 
   SolverConfig cfg_;
   Grid grid_;
@@ -128,6 +166,13 @@ class Solver {
   Index special_count_ = 0;
   core::Buffer<Index, B> near_solid_;
   Index near_solid_count_ = 0;
+  core::Buffer<float, B> link_q_;           // Q per near-solid cell
+  mutable core::Buffer<float, B> link_in_;  // Q per near-solid cell
+  mutable bool links_stale_ = false;
+  std::array<std::function<bool(const std::array<double, 3>&)>, kMaxMaterials> surfaces_{};
+  GroundPlane ground_;
+  int ground_layers_ = 0;
+  GroundMassBudget ground_mass_;
   std::vector<Index> forced_host_;
   core::Buffer<Index, B> forced_cells_;
   core::Buffer<float, B> forced_values_;

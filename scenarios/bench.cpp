@@ -38,28 +38,47 @@ double measure_copy_bandwidth_gb_s(int threads) {
 
 namespace {
 
+/// `frame`: the aircraft frame as the coupled simulation runs it — every face far field, the ground
+/// a moving plane 0.3 of the way up, and set_frame / set_ground called before every step.
 template <class L>
-BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds) {
+BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, bool frame) {
   omp_set_num_threads(threads);
   lbm::SolverConfig cfg;
   cfg.extent = {size, size, size};
   cfg.tau = 0.6;
   cfg.collision = lbm::CollisionKind::Trt;
   cfg.watchdog_every = 0;
+  if (frame) {
+    cfg.faces.fill(lbm::FaceKind::FarField);
+    cfg.u_inf = {-0.05, 0.0, 0.0};
+  }
   lbm::Solver<L> s(cfg);
+  const double z0 = 0.3 * size + 0.25;
+  if (frame) s.set_ground(z0, {-0.05, 0, 0});
   s.initialize_uniform(1.0, {0.05, 0.02, 0.01});
-  s.run(2);  // first touch, warm caches
+  auto advance = [&](long n) {
+    for (long k = 0; k < n; ++k) {
+      if (frame) {
+        const long t = s.step_count();
+        s.set_frame({-0.05 - 1e-6 * t, 0, 0}, {1e-6, 0, 0});            // slowly accelerating
+        s.set_ground(z0 - 1e-4 * double(t), {-0.05 - 1e-6 * t, 0, 0});  // slowly climbing
+      }
+      s.step();
+    }
+  };
+  advance(2);  // first touch, warm caches
   long steps = 0;
   const auto t0 = Clock::now();
   double wall = 0;
   while (wall < min_seconds || steps < 4) {
-    s.run(2);
+    advance(2);
     steps += 2;
     wall = std::chrono::duration<double>(Clock::now() - t0).count();
   }
   s.check_health();
   BenchRow r;
   r.lattice = L::name;
+  r.setup = frame ? "aircraft_frame" : "periodic";
   r.cells = long(s.grid().n_cells);
   r.threads = threads;
   r.steps = steps;
@@ -83,11 +102,28 @@ std::vector<BenchRow> run_bench(const BenchOptions& o) {
   for (const auto& lattice : o.lattices)
     for (int size : o.sizes)
       for (int t : o.threads) {
-        const BenchRow r = lattice == "D3Q27" ? bench_one<lbm::D3Q27>(size, t, bandwidth[t], o.min_seconds)
-                                              : bench_one<lbm::D3Q19>(size, t, bandwidth[t], o.min_seconds);
+        const BenchRow r = lattice == "D3Q27"
+                               ? bench_one<lbm::D3Q27>(size, t, bandwidth[t], o.min_seconds, false)
+                               : bench_one<lbm::D3Q19>(size, t, bandwidth[t], o.min_seconds, false);
         core::log_info("bench: {} {}^3 {} thread(s): {:.1f} MLUPS", r.lattice, size, t, r.mlups);
         rows.push_back(r);
       }
+  // Cost of the aircraft frame (far-field faces, moving ground, per-step frame updates) against the
+  // periodic box: D3Q19 at 128^3 (or the nearest size asked for) on the most threads, in three
+  // interleaved pairs so that drift of the shared machine hits both alike.
+  if (o.frame_overhead && !o.sizes.empty()) {
+    int size = o.sizes.front();
+    for (int n : o.sizes)
+      if (std::abs(n - 128) < std::abs(size - 128)) size = n;
+    const int t = *std::max_element(o.threads.begin(), o.threads.end());
+    for (int pair = 0; pair < 3; ++pair)
+      for (bool frame : {false, true}) {
+        BenchRow r = bench_one<lbm::D3Q19>(size, t, bandwidth[t], o.min_seconds, frame);
+        r.pair = pair + 1;
+        core::log_info("bench: frame pair {}: D3Q19 {}^3 {} {:.1f} MLUPS", pair + 1, size, r.setup, r.mlups);
+        rows.push_back(r);
+      }
+  }
   // The shared machine's bandwidth drifts (46–85 GB/s on 2 threads seen on one day): measure it again
   // after the LBM runs and keep the higher figure, so the fraction of the limit is never flattered.
   for (int t : o.threads) {
@@ -108,6 +144,8 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool json) {
     j["rows"] = nlohmann::json::array();
     for (const auto& r : rows)
       j["rows"].push_back({{"lattice", r.lattice},
+                           {"setup", r.setup},
+                           {"pair", r.pair},
                            {"cells", r.cells},
                            {"threads", r.threads},
                            {"mlups", r.mlups},
@@ -119,11 +157,24 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool json) {
     return j.dump(2) + "\n";
   }
   std::string s =
-      "lattice   cells       threads  MLUPS    B/cell  copy GB/s  limit MLUPS  fraction  special\n";
+      "lattice   setup           cells       threads  MLUPS    B/cell  copy GB/s  limit MLUPS  fraction  "
+      "special\n";
   for (const auto& r : rows)
-    s += core::fmt("{:<9} {:<11} {:<8} {:<8.1f} {:<7.0f} {:<10.1f} {:<12.1f} {:<9.2f} {:.3f}\n", r.lattice,
-                   r.cells, r.threads, r.mlups, r.bytes_per_cell, r.bandwidth_gb_s,
+    s += core::fmt("{:<9} {:<15} {:<11} {:<8} {:<8.1f} {:<7.0f} {:<10.1f} {:<12.1f} {:<9.2f} {:.3f}\n",
+                   r.lattice, r.setup, r.cells, r.threads, r.mlups, r.bytes_per_cell, r.bandwidth_gb_s,
                    r.bandwidth_gb_s * 1e3 / r.bytes_per_cell, r.fraction_of_limit, r.special_fraction);
+  // the frame's cost: mean over the pairs of (periodic time / frame time) − 1 per step
+  double ratio = 0;
+  int pairs = 0;
+  for (std::size_t a = 0; a + 1 < rows.size(); ++a)
+    if (rows[a].pair > 0 && rows[a].setup == "periodic" && rows[a + 1].setup == "aircraft_frame") {
+      ratio += rows[a].mlups / rows[a + 1].mlups;
+      ++pairs;
+    }
+  if (pairs > 0)
+    s += core::fmt(
+        "aircraft frame (far field + moving ground) costs {:+.1f} % of the periodic step ({} pairs)\n",
+        (ratio / pairs - 1.0) * 100.0, pairs);
   return s;
 }
 

@@ -10,12 +10,15 @@ struct BenchOptions {
   std::vector<std::string> lattices{"D3Q19", "D3Q27"};
   std::vector<int> sizes{64, 128, 256};
   std::vector<int> threads{1, 2};
-  double min_seconds = 1.0;  // time each case for at least this long
+  double min_seconds = 1.0;    // time each case for at least this long
+  bool frame_overhead = true;  // also time the aircraft frame against the periodic box (D3Q19)
   bool json = false;
 };
 
 struct BenchRow {
   std::string lattice;
+  std::string setup;  // "periodic" or "aircraft_frame"
+  int pair = 0;       // 1…3 for the interleaved frame-overhead pairs, 0 otherwise
   long cells;
   int threads;
   double mlups;

@@ -11,6 +11,8 @@
 #include "core/units.hpp"
 #include "lbm/bodies.hpp"
 #include "lbm/solver.hpp"
+#include "scenarios/case_support.hpp"
+#include "scenarios/ground_cases.hpp"
 #include "scenarios/params.hpp"
 
 namespace gyro::scenarios {
@@ -20,64 +22,11 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr const char* kNames[] = {"poiseuille", "couette",    "taylor_green", "cavity",   "cylinder",
-                                  "sphere",     "closed_box", "uniform_flow", "cube_les", nullptr};
-
-/// Settings shared by every case: lattice, collision, LES.
-struct Common {
-  std::string lattice;
-  lbm::CollisionKind collision;
-  double smagorinsky_c;
-  double u_limit;  // largest lattice speed a set-up in SI units may reach
-};
-
-/// One measured quantity against its reference.
-void metric(json& out, const std::string& name, double measured, double reference, double error,
-            double tolerance, const std::string& reference_text) {
-  const bool ok = std::isfinite(error) && error <= tolerance;
-  out["metrics"][name] = {{"measured", measured},   {"reference", reference}, {"error", error},
-                          {"tolerance", tolerance}, {"passed", ok},           {"source", reference_text}};
-  if (!ok) out["passed"] = false;
-}
-
-template <class S>
-void finish_timing(json& out, const S& s, Clock::time_point t0) {
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  const auto& g = s.grid();
-  out["grid"] = {g.nx, g.ny, g.nz};
-  out["steps"] = s.step_count();
-  out["wall_time_s"] = wall;
-  out["mlups"] = wall > 0 ? double(g.n_cells) * double(s.step_count()) / wall * 1e-6 : 0.0;
-}
-
-/// Steps until probe() changes by less than rel_tol (relative) between checks, or max_steps.
-template <class S>
-bool run_until_steady(S& s, const std::function<double()>& probe, long check_every, double rel_tol,
-                      long max_steps, const std::string& label) {
-  core::Progress progress(label, double(max_steps), double(s.grid().n_cells));
-  double last = probe();
-  while (s.step_count() < max_steps) {
-    s.run(check_every);
-    const double now = probe();
-    progress.update(double(s.step_count()), s.step_count());
-    if (std::abs(now - last) <= rel_tol * std::max(std::abs(now), 1e-30)) {
-      progress.finish(double(s.step_count()), s.step_count());
-      return true;
-    }
-    last = now;
-  }
-  progress.finish(double(s.step_count()), s.step_count());
-  return false;
-}
-
-lbm::SolverConfig base_config(const Common& c, core::Extent3 e, double tau) {
-  lbm::SolverConfig cfg;
-  cfg.extent = e;
-  cfg.tau = tau;
-  cfg.collision = c.collision;
-  cfg.smagorinsky_c = c.smagorinsky_c;
-  return cfg;
-}
+constexpr const char* kNames[] = {"poiseuille",     "couette",           "taylor_green",
+                                  "cavity",         "cylinder",          "sphere",
+                                  "closed_box",     "uniform_flow",      "cube_les",
+                                  "ground_couette", "ground_frame",      "accelerating_frame",
+                                  "rising_ground",  "ground_stagnation", nullptr};
 
 // --- channel flows --------------------------------------------------------------------------------
 
@@ -332,16 +281,22 @@ json sphere(ParamReader& p, const Common& c) {
   const double length_d = p.number("length_d", 10.0, 3.0, 50.0),
                width_d = p.number("width_d", 6.0, 2.0, 50.0);
   const long max_steps = p.integer("max_steps", 100000, 100, 100000000);
+  // side faces: "far_field" lets the displaced flow leave (pressure ρ∞, zero-gradient u), which
+  // keeps the blockage of the lateral boundaries small; "equilibrium" imposes u∞ there
+  const std::string sides = p.choice("side_faces", "equilibrium", {"equilibrium", "far_field"});
+  const std::string wall = p.choice("wall", "surface", {"surface", "half_way"});
   p.finish();
   const int nx = int(length_d * d), nw = int(width_d * d);
   const double nu = u * d / re, tau = 3 * nu + 0.5;
   lbm::SolverConfig cfg = base_config(c, {nx, nw, nw}, tau);
-  cfg.faces = {lbm::FaceKind::Inflow,      lbm::FaceKind::Outflow,     lbm::FaceKind::Equilibrium,
-               lbm::FaceKind::Equilibrium, lbm::FaceKind::Equilibrium, lbm::FaceKind::Equilibrium};
+  const auto side = sides == "far_field" ? lbm::FaceKind::FarField : lbm::FaceKind::Equilibrium;
+  cfg.faces = {lbm::FaceKind::Inflow, lbm::FaceKind::Outflow, side, side, side, side};
   cfg.u_inf = {u, 0, 0};
   lbm::Solver<L> s(cfg);
   const double cx = 3.0 * d, cy = 0.5 * (nw - 1), cz = 0.5 * (nw - 1);
-  const long solid = lbm::voxelize(s, lbm::SphereShape{{cx, cy, cz}, 0.5 * d}, 1);
+  const long solid =
+      lbm::voxelize(s, lbm::SphereShape{{cx, cy, cz}, 0.5 * d}, 1,
+                    wall == "surface" ? lbm::WallPlacement::Surface : lbm::WallPlacement::HalfWay);
   s.commit_geometry();
   const auto t0 = Clock::now();
   const double area = std::numbers::pi * d * d / 4.0, q = 0.5 * u * u * area;
@@ -426,6 +381,9 @@ json cube_les(ParamReader& p, const Common& c) {
   const double u = p.number("u", 0.05, 1e-3, 0.15);
   const long steps = p.integer("steps", 10000, 1, 100000000);
   const int sponge = p.integer("sponge_cells", 8, 0, 100);
+  // half-way by default: with the interpolated links (q = 1 on the faces that sit on cell centres)
+  // this sharp-edged box at Re 1e6 went unstable within 800 steps; see docs/VALIDATION.md
+  const std::string wall = p.choice("wall", "half_way", {"half_way", "surface"});
   p.finish();
   const int nx = 8 * side, nw = 4 * side;
   const double tau = 3 * u * side / re + 0.5;
@@ -440,7 +398,7 @@ json cube_les(ParamReader& p, const Common& c) {
   lbm::voxelize(s,
                 lbm::BoxShape{{c0 - 0.5 * side, cm - 0.5 * side, cm - 0.5 * side},
                               {c0 + 0.5 * side - 1, cm + 0.5 * side - 1, cm + 0.5 * side - 1}},
-                1);
+                1, wall == "surface" ? lbm::WallPlacement::Surface : lbm::WallPlacement::HalfWay);
   s.commit_geometry();
   const auto t0 = Clock::now();
   std::string failure;
@@ -473,6 +431,11 @@ json run_case(const std::string& name, ParamReader& p, const Common& c) {
   if (name == "cylinder") return cylinder<L>(p, c);
   if (name == "sphere") return sphere<L>(p, c);
   if (name == "closed_box") return closed_box<L>(p, c);
+  if (name == "ground_couette") return ground_couette<L>(p, c);
+  if (name == "ground_frame") return ground_frame<L>(p, c);
+  if (name == "accelerating_frame") return accelerating_frame<L>(p, c);
+  if (name == "rising_ground") return rising_ground<L>(p, c);
+  if (name == "ground_stagnation") return ground_stagnation<L>(p, c);
   if (name == "uniform_flow") return uniform_flow<L>(p, c);
   return cube_les<L>(p, c);
 }
@@ -488,9 +451,11 @@ json run_validation_case(toml::table& scenario, const std::string& file) {
   const toml::node* kind = scenario.get("case");
   if (!kind || !kind->is_string())
     throw core::ConfigError(file + ": key 'case' missing or not a string; allowed: " + list);
-  const std::string name = top.choice("case", "",
-                                      {"poiseuille", "couette", "taylor_green", "cavity", "cylinder",
-                                       "sphere", "closed_box", "uniform_flow", "cube_les"});
+  const std::string name =
+      top.choice("case", "",
+                 {"poiseuille", "couette", "taylor_green", "cavity", "cylinder", "sphere", "closed_box",
+                  "uniform_flow", "cube_les", "ground_couette", "ground_frame", "accelerating_frame",
+                  "rising_ground", "ground_stagnation"});
   Common c;
   c.lattice = top.choice("lattice", "D3Q19", {"D3Q19", "D3Q27"});
   const std::string op = top.choice("collision", "TRT", {"BGK", "TRT"});

@@ -33,3 +33,8 @@ TEST(Validation, CylinderSchaeferTurek2D1) { expect_all_metrics_pass(run("cylind
 TEST(Validation, ClosedBoxMass) { expect_all_metrics_pass(run("closed_box")); }
 TEST(Validation, UniformFlow) { expect_all_metrics_pass(run("uniform_flow")); }
 TEST(Validation, CubeLesRe1e6) { expect_all_metrics_pass(run("cube_les")); }
+// issue 3: the ground and the aircraft-fixed frame (scenarios/ground_cases.cpp)
+TEST(Validation, GroundCouetteFractionalHeights) { expect_all_metrics_pass(run("ground_couette")); }
+TEST(Validation, GroundFrameNoBoundaryLayer) { expect_all_metrics_pass(run("ground_frame")); }
+TEST(Validation, AcceleratingFrameFollowsFarField) { expect_all_metrics_pass(run("accelerating_frame")); }
+TEST(Validation, RisingGroundMassAndDrag) { expect_all_metrics_pass(run("rising_ground")); }

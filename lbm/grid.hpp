@@ -1,0 +1,37 @@
+#pragma once
+/// lbm/grid.hpp — lattice geometry as kernels see it: linear index, coordinates, periodic neighbours.
+#include "core/backend.hpp"
+
+namespace gyro::lbm {
+
+using core::Index;
+
+/// Grid geometry as kernels see it. Offsets along a dimension of size 1 are 0 (periodic onto itself).
+struct Grid {
+  int nx = 1, ny = 1, nz = 1;
+  Index n_cells = 0;
+  Index ox = 0, oy = 0, oz = 0;  // neighbour offsets per unit step in x, y, z
+
+  static Grid make(core::Extent3 e) {
+    Grid g;
+    g.nx = e.nx, g.ny = e.ny, g.nz = e.nz;
+    g.n_cells = e.cells();
+    g.ox = e.nx > 1 ? 1 : 0;
+    g.oy = e.ny > 1 ? Index(e.nx) : 0;
+    g.oz = e.nz > 1 ? Index(e.nx) * e.ny : 0;
+    return g;
+  }
+  Index linear(int i, int j, int k) const { return i + Index(nx) * (j + Index(ny) * k); }
+  void coords(Index n, int& i, int& j, int& k) const {
+    i = int(n % nx);
+    const Index r = n / nx;
+    j = int(r % ny);
+    k = int(r / ny);
+  }
+  static int wrap(int a, int n) { return a < 0 ? a + n : (a >= n ? a - n : a); }
+  Index neighbour(int i, int j, int k, int cx, int cy, int cz) const {
+    return linear(wrap(i + cx, nx), wrap(j + cy, ny), wrap(k + cz, nz));
+  }
+};
+
+}  // namespace gyro::lbm

@@ -1,0 +1,133 @@
+#pragma once
+/// lbm/links.hpp — wall links: the populations that come back from a solid, by interpolated
+/// bounce-back in the linear "central linear interpolation" form (CLI) of Ginzburg & d'Humières,
+/// Phys. Rev. E 68, 066614 (2003), one of the Bouzidi-type schemes (Bouzidi, Firdaouss & Lallemand,
+/// Phys. Fluids 13, 3452 (2001)).
+///
+/// A link from fluid cell n along c_d ends in a solid; the wall crosses it at n + q c_d, q in (0, 1].
+/// What arrives at n along −c_d in the next step (d̄ the opposite of d, f* post-collision):
+///   f_d̄(n) = f*_d(n) + κ [f*_d(n − c_d) − f*_d̄(n)] − (1 + κ) 6 w_d c_d·u_w,   κ = (1 − 2q)/(1 + 2q)
+/// q = ½ is the half-way bounce-back exactly; a linear profile is reproduced exactly at any q (the
+/// wall term is what makes uniform flow at the wall's velocity an exact solution). One formula for
+/// all q, no branch: the two-branch Bouzidi form went unstable behind a box at Re 10^6 with q near 1
+/// where this one did not. When n − c_d is solid too (a one-cell gap) the link falls back to half-way.
+///
+/// Why a pre-pass: f*_d̄(n) has streamed to n − c_d, whose slot that cell overwrites during the next
+/// step; reading it inside the fused step would race. So LinkPrepass runs after every step (and after
+/// any change of state, geometry or wall motion), while all post-collision values are in place, and
+/// writes the returning population of every wall link into `incoming`; read_cell takes them from
+/// there. The cost is one pass over the near-solid cells.
+#include "lbm/flags.hpp"
+#include "lbm/grid.hpp"
+#include "lbm/lattice.hpp"
+#include "lbm/streaming.hpp"
+
+namespace gyro::lbm {
+
+/// Rigid motion of each solid material, lattice units: u_wall(x) = u + ω × (x − centre).
+struct WallMotion {
+  float u[kMaxMaterials][3] = {};
+  float omega[kMaxMaterials][3] = {};
+  float centre[kMaxMaterials][3] = {};
+  bool moving[kMaxMaterials] = {};
+
+  /// c · u_wall at the point x.
+  float c_dot_u(int m, float cx, float cy, float cz, float x, float y, float z) const {
+    if (!moving[m]) return 0.0f;
+    const float rx = x - centre[m][0], ry = y - centre[m][1], rz = z - centre[m][2];
+    const float ux = u[m][0] + omega[m][1] * rz - omega[m][2] * ry;
+    const float uy = u[m][1] + omega[m][2] * rx - omega[m][0] * rz;
+    const float uz = u[m][2] + omega[m][0] * ry - omega[m][1] * rx;
+    return cx * ux + cy * uy + cz * uz;
+  }
+};
+
+/// The ground plane z = z_g of one material: every link into it has q = k − z_g (c_z = −1 on all of
+/// them, the plane is lattice-aligned), so moving the ground changes one number, not a table.
+struct GroundPlane {
+  int material = -1;  // −1: no ground
+  float z = 0.0f;
+};
+
+/// The wall links of the near-solid cells, as kernels see them.
+struct WallLinks {
+  const Index* cells = nullptr;     // near-solid cells, ascending
+  const float* q = nullptr;         // Q per cell: wall fraction of the link along c_d (solid d only)
+  const float* incoming = nullptr;  // Q per cell: f_d̄ arriving at the cell next step from link d
+  Index count = 0;
+  GroundPlane ground;
+
+  /// Position of cell n in `cells`, −1 if it is not a near-solid cell.
+  Index find(Index n) const {
+    Index lo = 0, hi = count;
+    while (lo < hi) {
+      const Index mid = (lo + hi) / 2;
+      if (cells[mid] < n)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    return lo < count && cells[lo] == n ? lo : -1;
+  }
+  /// q of link d of near-cell m at height k whose solid end has material `mat`.
+  float fraction(Index m, int d, int mat, int k, int Q) const {
+    if (mat == ground.material) return float(k) - ground.z;
+    return q[m * Q + d];
+  }
+};
+
+/// Address of the post-collision f_d of cell n after a step of parity Odd (see streaming.hpp).
+template <class L, bool Odd>
+inline Index post_slot(const Grid& g, int i, int j, int k, Index n, int d) {
+  if (d & 1) return Index(nb_slot<Odd>(d)) * g.n_cells + g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d));
+  return Index(own_slot<Odd>(d - 1)) * g.n_cells + n;
+}
+/// Address of f*_d(n − c_d) after a step of parity Odd: the population that streams into n along c_d.
+template <class L, bool Odd>
+inline Index streamed_in_slot(const Grid& g, int i, int j, int k, Index n, int d) {
+  if (d & 1) return Index(nb_slot<Odd>(d)) * g.n_cells + n;
+  return Index(own_slot<Odd>(d - 1)) * g.n_cells + g.neighbour(i, j, k, -L::cx(d), -L::cy(d), -L::cz(d));
+}
+
+/// Fills WallLinks::incoming from the state after a step of parity LastOdd.
+template <class L, bool LastOdd>
+struct LinkPrepass {
+  const float* f;
+  const Flag* flags;
+  WallLinks links;
+  float* incoming;
+  Grid g;
+  WallMotion walls;
+
+  void operator()(Index m) const {
+    const Index n = links.cells[m];
+    int i, j, k;
+    g.coords(n, i, j, k);
+    for (int d = 1; d < L::Q; ++d) {
+      const int cx = L::cx(d), cy = L::cy(d), cz = L::cz(d);
+      const Flag fb = flags[g.neighbour(i, j, k, cx, cy, cz)];
+      if (flag_type(fb) != kSolid) continue;
+      const int mat = flag_material(fb);
+      float q = links.fraction(m, d, mat, k, L::Q);
+      q = q < 1e-3f ? 1e-3f : (q > 1.0f ? 1.0f : q);
+      const float cu =
+          walls.c_dot_u(mat, float(cx), float(cy), float(cz), i + q * cx, j + q * cy, k + q * cz);
+      const float wall = 6.0f * L::w(d) * cu;
+      const float fd = f[post_slot<L, LastOdd>(g, i, j, k, n, d)];
+      const Flag behind = flags[g.neighbour(i, j, k, -cx, -cy, -cz)];
+      float out;
+      if (flag_type(behind) == kSolid) {
+        out = fd - wall;  // one-cell gap: half-way
+      } else {
+        const int db = (d & 1) ? d + 1 : d - 1;
+        const float fdb = f[post_slot<L, LastOdd>(g, i, j, k, n, db)];
+        const float fb_d = f[streamed_in_slot<L, LastOdd>(g, i, j, k, n, d)];
+        const float kappa = (1.0f - 2.0f * q) / (1.0f + 2.0f * q);
+        out = fd + kappa * (fb_d - fdb) - (1.0f + kappa) * wall;
+      }
+      incoming[m * L::Q + d] = out;
+    }
+  }
+};
+
+}  // namespace gyro::lbm

@@ -1,0 +1,86 @@
+// tests/lbm/ground_test.cpp ↔ lbm/links.hpp, Solver::set_ground / set_frame (the aircraft frame)
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lbm/solver.hpp"
+
+using namespace gyro;
+using namespace gyro::lbm;
+
+namespace {
+
+/// Steady Couette flow between the ground plane at z_g (at rest) and a lid moving at U whose
+/// half-way wall sits at nz − 1.5; returns the L2 error of u_x relative to U over the fluid cells.
+double couette_error(double z_g, int nz, double tau, long steps) {
+  SolverConfig c;
+  c.extent = {1, 1, nz};
+  c.tau = tau;
+  Solver<D3Q19> s(c);
+  const double U = 0.05;
+  s.set_solid(0, 0, nz - 1, 2);
+  s.set_wall_motion(2, {U, 0, 0});
+  s.set_ground(z_g, {0, 0, 0});
+  s.commit_geometry();
+  s.run(steps);
+  const double top = nz - 1.5;
+  double e2 = 0, n = 0;
+  for (int k = s.ground_layers(); k < nz - 1; ++k) {
+    const double exact = U * (k - z_g) / (top - z_g);
+    const double u = s.macroscopic({Index(k)})[0].ux;
+    e2 += (u - exact) * (u - exact), n += 1;
+  }
+  return std::sqrt(e2 / n) / U;
+}
+
+}  // namespace
+
+// Interpolated bounce-back puts the wall where the plane is, at any fraction of a cell; the linear
+// Couette profile is represented exactly by the linear interpolation, so the only error left is
+// float32 round-off and the residual of the transient (DESIGN.md §10 target: L2 ≤ 1 % of U).
+TEST(Ground, CouetteAtFractionalHeights) {
+  for (double frac : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+    const double err = couette_error(2.0 + frac, 20, 0.8, 8000);
+    EXPECT_LT(err, 1e-2) << "z_g = 2 + " << frac;
+    std::printf("z_g = 2 + %.1f: L2 = %.3g\n", frac, err);
+  }
+}
+
+// set_ground crossing cell centres: a rising ground covers layers, a falling one uncovers them, and
+// ground_layers() follows floor(z) + 1; below z = 0 the ground has left and the z− face is far field.
+TEST(Ground, LayersFollowTheHeightAndLeaveTheDomain) {
+  SolverConfig c;
+  c.extent = {8, 8, 12};
+  c.faces.fill(FaceKind::FarField);
+  Solver<D3Q19> s(c);
+  s.set_ground(2.4, {0, 0, 0});
+  EXPECT_EQ(s.ground_layers(), 3);
+  EXPECT_TRUE(s.is_solid(3, 3, 2));
+  EXPECT_FALSE(s.is_solid(3, 3, 3));
+  s.run(10);
+  s.set_ground(0.6, {0, 0, 0});
+  EXPECT_EQ(s.ground_layers(), 1);
+  EXPECT_FALSE(s.is_solid(3, 3, 1));
+  s.set_ground(-0.2, {0, 0, 0});
+  EXPECT_EQ(s.ground_layers(), 0);
+  EXPECT_FALSE(s.is_solid(3, 3, 0));
+  EXPECT_EQ(flag_type(s.host_flags()[std::size_t(s.grid().linear(3, 3, 0))]), kOpen);
+  s.run(10);  // the far field took over the bottom face: still a healthy state
+  EXPECT_NO_THROW(s.check_health());
+}
+
+// A fluid at rest over the ground at any height presses on it with the far-field pressure only:
+// the gauge footprint is zero to round-off.
+TEST(Ground, RestingFluidLeavesNoGaugeLoad) {
+  SolverConfig c;
+  c.extent = {6, 6, 10};
+  Solver<D3Q19> s(c);
+  s.set_ground(1.3, {0, 0, 0});
+  s.set_solid(0, 0, 9, 0);
+  s.commit_geometry();
+  s.run(20);
+  const auto loads = s.ground_loads();
+  ASSERT_EQ(loads.pressure.size(), 36u);
+  for (float p : loads.pressure) EXPECT_NEAR(p, 0.0f, 1e-6f);
+  EXPECT_NEAR(loads.force[2], 0.0, 1e-5);
+}
