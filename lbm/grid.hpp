@@ -34,4 +34,17 @@ struct Grid {
   }
 };
 
+/// Position of n in the ascending list v[0..count), −1 if absent (binary search; sparse cell lists).
+inline Index find_sorted(const Index* v, Index count, Index n) {
+  Index lo = 0, hi = count;
+  while (lo < hi) {
+    const Index mid = (lo + hi) / 2;
+    if (v[mid] < n)
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  return lo < count && v[lo] == n ? lo : -1;
+}
+
 }  // namespace gyro::lbm

@@ -8,7 +8,8 @@
 ///                open far-field faces, sponge, sparse forces);
 ///   FacePrepass  macroscopic state next to each open face, read before the step (zero-gradient and
 ///                density extrapolation);
-///   read_cell    pre-collision populations of any cell (sampling, diagnostics), walls included.
+///   read_cell    pre-collision populations of any cell (sampling, diagnostics), walls included;
+///   RefillKernel equilibrium written into cells the ground has just uncovered.
 #include <cstdint>
 
 #include "core/backend.hpp"
@@ -65,21 +66,12 @@ struct SparseForces {
   const float* force = nullptr;
   Index count = 0;
 
-  /// Binary search; false if the cell is not in the list.
+  /// False if the cell is not in the list.
   bool find(Index n, float& fx, float& fy, float& fz) const {
-    Index lo = 0, hi = count;
-    while (lo < hi) {
-      const Index mid = (lo + hi) / 2;
-      if (cells[mid] < n)
-        lo = mid + 1;
-      else
-        hi = mid;
-    }
-    if (lo < count && cells[lo] == n) {
-      fx = force[3 * lo], fy = force[3 * lo + 1], fz = force[3 * lo + 2];
-      return true;
-    }
-    return false;
+    const Index m = find_sorted(cells, count, n);
+    if (m < 0) return false;
+    fx = force[3 * m], fy = force[3 * m + 1], fz = force[3 * m + 2];
+    return true;
   }
 };
 
@@ -122,6 +114,26 @@ inline void write_cell(float* f, const Grid& g, int i, int j, int k, const float
     f[own_slot<Odd>(q) * N + n] = fs[q + 1];
   }
 }
+
+/// Equilibrium populations from (ρ, u) = state[4m..4m+3] written into cells[m] as if stored by the
+/// last step (parity LastOdd): what the cell sends to its neighbours next step. Its incoming slots are
+/// left as they are (for a cell the ground has just uncovered, they hold what the fluid sent into it).
+template <class L, bool LastOdd>
+struct RefillKernel {
+  float* f;
+  const Index* cells;
+  const float* state;
+  Grid g;
+
+  void operator()(Index m) const {
+    int i, j, k;
+    g.coords(cells[m], i, j, k);
+    const float* s = state + 4 * m;
+    float fs[L::Q];
+    equilibrium<L>(s[0] - 1.0f, s[1], s[2], s[3], fs);
+    write_cell<L, LastOdd>(f, g, i, j, k, fs);
+  }
+};
 
 /// ρ and u of shifted populations (u includes half the uniform force, as the collision uses).
 template <class L>

@@ -58,17 +58,7 @@ struct WallLinks {
   GroundPlane ground;
 
   /// Position of cell n in `cells`, −1 if it is not a near-solid cell.
-  Index find(Index n) const {
-    Index lo = 0, hi = count;
-    while (lo < hi) {
-      const Index mid = (lo + hi) / 2;
-      if (cells[mid] < n)
-        lo = mid + 1;
-      else
-        hi = mid;
-    }
-    return lo < count && cells[lo] == n ? lo : -1;
-  }
+  Index find(Index n) const { return find_sorted(cells, count, n); }
   /// q of link d of near-cell m at height k whose solid end has material `mat`.
   float fraction(Index m, int d, int mat, int k, int Q) const {
     if (mat == ground.material) return float(k) - ground.z;
@@ -87,6 +77,18 @@ template <class L, bool Odd>
 inline Index streamed_in_slot(const Grid& g, int i, int j, int k, Index n, int d) {
   if (d & 1) return Index(nb_slot<Odd>(d)) * g.n_cells + n;
   return Index(own_slot<Odd>(d - 1)) * g.n_cells + g.neighbour(i, j, k, -L::cx(d), -L::cy(d), -L::cz(d));
+}
+
+/// Momentum-exchange weight of link d of near-cell m (cell n at i, j, k) after a step of parity
+/// LastOdd: f*_d + f_d̄ in shifted populations (Ladd 1994), or false if the link does not end in a
+/// solid of `material`.
+template <class L, bool LastOdd>
+inline bool wall_link_exchange(const float* f, const Flag* flags, const WallLinks& links, const Grid& g,
+                               Index m, Index n, int i, int j, int k, int d, int material, double& sum) {
+  const Flag fb = flags[g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d))];
+  if (flag_type(fb) != kSolid || flag_material(fb) != material) return false;
+  sum = double(f[post_slot<L, LastOdd>(g, i, j, k, n, d)]) + double(links.incoming[m * L::Q + d]);
+  return true;
 }
 
 /// Fills WallLinks::incoming from the state after a step of parity LastOdd.

@@ -15,26 +15,6 @@ struct FlagUpdate {
   void operator()(Index m) const { flags[cells[m]] = values[m]; }
 };
 
-/// Equilibrium populations from (ρ, u) = state[4m..4m+3] written into cells[m] as if stored by the
-/// last step (parity LastOdd): what the cell sends to its neighbours next step. Its incoming slots are
-/// left as they are (for a cell the ground has just uncovered, they hold what the fluid sent into it).
-template <class L, bool LastOdd>
-struct RefillKernel {
-  float* f;
-  const Index* cells;
-  const float* state;
-  Grid g;
-
-  void operator()(Index m) const {
-    int i, j, k;
-    g.coords(cells[m], i, j, k);
-    const float* s = state + 4 * m;
-    float fs[L::Q];
-    equilibrium<L>(s[0] - 1.0f, s[1], s[2], s[3], fs);
-    write_cell<L, LastOdd>(f, g, i, j, k, fs);
-  }
-};
-
 /// ρ, u at cells[m] (or at cell m when cells is null) into out[4m..4m+3].
 template <class L, bool Odd>
 struct MacroKernel {
@@ -120,13 +100,11 @@ struct MomentumExchange {
     int i, j, k;
     g.coords(n, i, j, k);
     for (int d = 1; d < L::Q; ++d) {
+      double sum;
+      if (!wall_link_exchange<L, LastOdd>(f, flags, links, g, m, n, i, j, k, d, material, sum)) continue;
       const int cx = L::cx(d), cy = L::cy(d), cz = L::cz(d);
-      const Flag fb = flags[g.neighbour(i, j, k, cx, cy, cz)];
-      if (flag_type(fb) != kSolid || flag_material(fb) != material) continue;
-      const float fstar = f[post_slot<L, LastOdd>(g, i, j, k, n, d)];
-      const float back = links.incoming[m * L::Q + d];
       const double q = links.fraction(m, d, material, k, L::Q);
-      const double mag = double(fstar) + double(back) + 2.0 * L::w(d);  // shifted populations
+      const double mag = sum + 2.0 * L::w(d);  // the weights' part of f* and f_d̄
       const double fx = mag * cx, fy = mag * cy, fz = mag * cz;
       const double rx = i + q * cx - ref[0], ry = j + q * cy - ref[1], rz = k + q * cz - ref[2];
       o[0] += fx, o[1] += fy, o[2] += fz;
@@ -153,9 +131,9 @@ struct CellWallForce {
     g.coords(n, i, j, k);
     float o[3] = {0, 0, 0};
     for (int d = 1; d < L::Q; ++d) {
-      const Flag fb = flags[g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d))];
-      if (flag_type(fb) != kSolid || flag_material(fb) != material) continue;
-      const float mag = f[post_slot<L, LastOdd>(g, i, j, k, n, d)] + links.incoming[m * L::Q + d];
+      double sum;
+      if (!wall_link_exchange<L, LastOdd>(f, flags, links, g, m, n, i, j, k, d, material, sum)) continue;
+      const float mag = float(sum);
       o[0] += mag * float(L::cx(d)), o[1] += mag * float(L::cy(d)), o[2] += mag * float(L::cz(d));
     }
     out[3 * m] = o[0], out[3 * m + 1] = o[1], out[3 * m + 2] = o[2];

@@ -13,6 +13,14 @@ namespace gyro::lbm {
 using core::ConfigError;
 using core::fmt;
 
+namespace {
+/// fn.template operator()<Odd>() with the run-time parity made a template argument.
+template <class Fn>
+decltype(auto) with_parity(bool odd, Fn&& fn) {
+  return odd ? fn.template operator()<true>() : fn.template operator()<false>();
+}
+}  // namespace
+
 void validate(const SolverConfig& c) {
   const auto& e = c.extent;
   if (e.nx < 1 || e.ny < 1 || e.nz < 1 || e.cells() > (Index(1) << 34))
@@ -113,23 +121,21 @@ Sponge Solver<L, B>::sponge() const {
 
 template <class L, class B>
 WallLinks Solver<L, B>::links() const {
-  return WallLinks{near_solid_.data(), link_q_.data(), link_in_.data(), near_solid_count_, ground_};
+  if (links_stale_) {
+    // the links are a cache of the state: recompute what comes back from the walls (LinkPrepass)
+    links_stale_ = false;
+    if (near_solid_count_ > 0)
+      with_parity(last_step_odd(), [&]<bool LastOdd>() {
+        LinkPrepass<L, LastOdd> k{f_.data(), flags_.data(), link_view(), link_in_.data(), grid_, walls_};
+        core::for_each_index(B{}, near_solid_count_, k);
+      });
+  }
+  return link_view();
 }
 
 template <class L, class B>
-void Solver<L, B>::refresh_links() const {
-  links_stale_ = false;
-  if (near_solid_count_ == 0) return;
-  // the state in memory is that after the step before steps_ (initialize stores it as an odd one)
-  const bool last_odd = (steps_ % 2) == 0;
-  auto run = [&]<bool LastOdd>() {
-    LinkPrepass<L, LastOdd> k{f_.data(), flags_.data(), links(), link_in_.data(), grid_, walls_};
-    core::for_each_index(B{}, near_solid_count_, k);
-  };
-  if (last_odd)
-    run.template operator()<true>();
-  else
-    run.template operator()<false>();
+WallLinks Solver<L, B>::link_view() const {
+  return WallLinks{near_solid_.data(), link_q_.data(), link_in_.data(), near_solid_count_, ground_};
 }
 
 template <class L, class B>
@@ -245,6 +251,7 @@ void Solver<L, B>::commit_geometry() {
   near_solid_ = core::Buffer<Index, B>(near_solid_count_);
   near_solid_.copy_from_host(near.data(), near_solid_count_);
   compute_link_fractions(near);
+  near_host_ = std::move(near);
 
   // face planes of the open faces that need the neighbour state
   std::vector<Index> entries;
@@ -273,7 +280,7 @@ void Solver<L, B>::commit_geometry() {
   face_entries_ = core::Buffer<Index, B>(face_entry_count_);
   face_entries_.copy_from_host(entries.data(), face_entry_count_);
   geometry_committed_ = true;
-  refresh_links();
+  links_stale_ = true;
 }
 
 template <class L, class B>
@@ -340,7 +347,7 @@ void Solver<L, B>::initialize(
       }
   f_.copy_from_host(host.data(), Index(host.size()));
   steps_ = 0;
-  refresh_links();
+  links_stale_ = true;
 }
 
 template <class L, class B>
@@ -403,7 +410,7 @@ void Solver<L, B>::set_frame(std::array<double, 3> u_inf, std::array<double, 3> 
   for (int a = 0; a < 3; ++a)
     if (!std::isfinite(u_inf[a]) || !std::isfinite(a_frame[a]))
       throw ConfigError("solver: set_frame with a non-finite far-field velocity or acceleration");
-  cfg_.u_inf = u_inf;
+  set_far_field(cfg_.rho_inf, u_inf);
   set_uniform_force({-cfg_.rho_inf * a_frame[0], -cfg_.rho_inf * a_frame[1], -cfg_.rho_inf * a_frame[2]});
 }
 
@@ -420,14 +427,10 @@ void Solver<L, B>::set_ground(double z, std::array<double, 3> u, int material) {
   const Grid& g = grid_;
   ground_.material = material;
   ground_.z = float(z);
-  for (int a = 0; a < 3; ++a) walls_.u[material][a] = float(u[a]), walls_.omega[material][a] = 0.0f;
-  walls_.moving[material] = u[0] != 0.0 || u[1] != 0.0 || u[2] != 0.0;
+  set_wall_motion(material, u);  // also marks the links stale: q and u_w changed
 
   const int layers = z < 0.0 ? 0 : int(std::min<double>(g.nz, std::floor(z) + 1.0));
-  if (layers == ground_layers_) {
-    links_stale_ = true;  // the next step (or readout) recomputes them once, however often this is called
-    return;
-  }
+  if (layers == ground_layers_) return;  // the links are recomputed once, by the next step or readout
   const double before = total_mass();
   std::vector<Index> uncovered;
   std::vector<Macro> state;
@@ -482,22 +485,16 @@ void Solver<L, B>::refill(const std::vector<Index>& cells, const std::vector<Mac
   dev_cells.copy_from_host(cells.data(), count);
   core::Buffer<float, B> dev_state(4 * count);
   dev_state.copy_from_host(reinterpret_cast<const float*>(state.data()), 4 * count);
-  const bool last_odd = (steps_ % 2) == 0;
-  auto run = [&]<bool LastOdd>() {
+  with_parity(last_step_odd(), [&]<bool LastOdd>() {
     core::for_each_index(B{}, count,
                          RefillKernel<L, LastOdd>{f_.data(), dev_cells.data(), dev_state.data(), grid_});
-  };
-  if (last_odd)
-    run.template operator()<true>();
-  else
-    run.template operator()<false>();
-  refresh_links();
+  });
+  links_stale_ = true;
 }
 
 template <class L, class B>
 void Solver<L, B>::step() {
   if (!geometry_committed_) commit_geometry();
-  if (links_stale_) refresh_links();
   const bool odd = (steps_ % 2) == 1;
   const CollisionParams p = collision_params();
   const OpenFaces open = open_faces();
@@ -508,14 +505,10 @@ void Solver<L, B>::step() {
 
   if (face_entry_count_ > 0) {
     const Index* entries = face_entries_.data();
-    auto pre = [&]<bool Odd>() {
+    with_parity(odd, [&]<bool Odd>() {
       FacePrepass<L, Odd> k{f, flags, entries, g, links(), open, {p.force[0], p.force[1], p.force[2]}};
       core::for_each_index(backend, face_entry_count_, k);
-    };
-    if (odd)
-      pre.template operator()<true>();
-    else
-      pre.template operator()<false>();
+    });
   }
 
   const SparseForces sparse{forced_cells_.data(), forced_values_.data(), forced_count_};
@@ -538,15 +531,13 @@ void Solver<L, B>::step() {
                          SpecialStep<L, Op, Les, Odd>{f, flags, forced, true, g, p, wl, open, sp, sparse});
   });
   ++steps_;
-  links_stale_ = true;  // refreshed once, by the next step or readout (after any set_ground in between)
+  links_stale_ = true;  // recomputed once, by the next step or readout (after any set_ground in between)
   if (cfg_.watchdog_every > 0 && steps_ % cfg_.watchdog_every == 0) check_health();
 }
 
 template <class L, class B>
 void Solver<L, B>::macroscopic_into(const Index* cells, Index count, float* out) const {
-  if (links_stale_) refresh_links();
-  const bool odd = (steps_ % 2) == 1;
-  auto run = [&]<bool Odd>() {
+  with_parity((steps_ % 2) == 1, [&]<bool Odd>() {
     MacroKernel<L, Odd> k{f_.data(),
                           flags_.data(),
                           cells,
@@ -555,11 +546,7 @@ void Solver<L, B>::macroscopic_into(const Index* cells, Index count, float* out)
                           links(),
                           {uniform_force_[0], uniform_force_[1], uniform_force_[2]}};
     core::for_each_index(B{}, count, k);
-  };
-  if (odd)
-    run.template operator()<true>();
-  else
-    run.template operator()<false>();
+  });
 }
 
 template <class L, class B>
@@ -646,41 +633,31 @@ std::vector<Macro> Solver<L, B>::slice(int axis, int index) const {
 
 template <class L, class B>
 BodyLoads Solver<L, B>::body_loads(int material, std::array<double, 3> reference) const {
-  if (links_stale_) refresh_links();
   BodyLoads out;
   if (steps_ == 0 || near_solid_count_ == 0) return out;
-  const bool last_odd = ((steps_ - 1) % 2) == 1;
-  auto run = [&]<bool LastOdd>() {
+  const core::Sum6 s = with_parity(last_step_odd(), [&]<bool LastOdd>() {
     MomentumExchange<L, LastOdd> k{f_.data(), flags_.data(), links(),
                                    grid_,     material,      {reference[0], reference[1], reference[2]}};
     return core::reduce_sum6(B{}, near_solid_count_, k);
-  };
-  const core::Sum6 s = last_odd ? run.template operator()<true>() : run.template operator()<false>();
+  });
   for (int a = 0; a < 3; ++a) out.force[a] = s.v[a], out.moment[a] = s.v[3 + a];
   return out;
 }
 
 template <class L, class B>
 typename Solver<L, B>::GroundLoads Solver<L, B>::ground_loads() const {
-  if (links_stale_) refresh_links();
   const Grid& g = grid_;
   GroundLoads out;
   out.pressure.assign(std::size_t(g.nx) * std::size_t(g.ny), 0.0f);
   if (steps_ == 0 || near_solid_count_ == 0 || ground_layers_ == 0) return out;
   core::Buffer<float, B> dev(3 * near_solid_count_);
-  const bool last_odd = ((steps_ - 1) % 2) == 1;
-  auto run = [&]<bool LastOdd>() {
+  with_parity(last_step_odd(), [&]<bool LastOdd>() {
     CellWallForce<L, LastOdd> k{f_.data(), flags_.data(), links(), grid_, ground_.material, dev.data()};
     core::for_each_index(B{}, near_solid_count_, k);
-  };
-  if (last_odd)
-    run.template operator()<true>();
-  else
-    run.template operator()<false>();
+  });
   std::vector<float> cell_force(std::size_t(3 * near_solid_count_));
   dev.copy_to_host(cell_force.data(), 3 * near_solid_count_);
-  std::vector<Index> near(static_cast<std::size_t>(near_solid_count_));
-  near_solid_.copy_to_host(near.data(), near_solid_count_);
+  const std::vector<Index>& near = near_host_;
   // the rest state at ρ = 1 is already out; the far field's own pressure (ρ∞ − 1)/3 is taken off too
   const double p_inf = (cfg_.rho_inf - 1.0) / 3.0;
   for (std::size_t m = 0; m < near.size(); ++m) {
@@ -697,23 +674,17 @@ typename Solver<L, B>::GroundLoads Solver<L, B>::ground_loads() const {
 
 template <class L, class B>
 double Solver<L, B>::total_mass() const {
-  if (links_stale_) refresh_links();
-  const bool odd = (steps_ % 2) == 1;
-  auto run = [&]<bool Odd>() {
+  return with_parity((steps_ % 2) == 1, [&]<bool Odd>() {
     return core::reduce_sum(B{}, grid_.n_cells, MassKernel<L, Odd>{f_.data(), flags_.data(), grid_, links()});
-  };
-  return odd ? run.template operator()<true>() : run.template operator()<false>();
+  });
 }
 
 template <class L, class B>
 void Solver<L, B>::check_health() const {
-  if (links_stale_) refresh_links();
-  const bool odd = (steps_ % 2) == 1;
-  auto run = [&]<bool Odd>() {
+  const double worst = with_parity((steps_ % 2) == 1, [&]<bool Odd>() {
     return core::reduce_max(B{}, grid_.n_cells,
                             HealthKernel<L, Odd>{f_.data(), flags_.data(), grid_, links()});
-  };
-  const double worst = odd ? run.template operator()<true>() : run.template operator()<false>();
+  });
   const double band = std::min(1.0 - cfg_.watchdog_rho_min, cfg_.watchdog_rho_max - 1.0);
   if (worst <= band) return;
   // Rare path: find the first offending cell on the host and say where it is.

@@ -146,10 +146,12 @@ class Solver {
   void macroscopic_into(const Index* cells, Index count, float* out) const;
   OpenFaces open_faces() const;
   Sponge sponge() const;
+  /// The wall links for a kernel, recomputed first (LinkPrepass) if the state, the geometry or a
+  /// wall's motion changed since: every step and readout goes through here.
   WallLinks links() const;
-  /// Recompute what comes back from the walls (LinkPrepass) from the present state. Const because
-  /// the links are a cache of the state: readouts refresh them when a wall has moved since.
-  void refresh_links() const;
+  WallLinks link_view() const;  // as they are, without the refresh
+  /// Parity of the step that left the state in memory (initialize stores it as an odd one).
+  bool last_step_odd() const { return (steps_ % 2) == 0; }
   void compute_link_fractions(const std::vector<Index>& near);
   void refill(const std::vector<Index>& cells, const std::vector<Macro>& state);
 
@@ -165,10 +167,11 @@ class Solver {
   core::Buffer<Index, B> special_;
   Index special_count_ = 0;
   core::Buffer<Index, B> near_solid_;
+  std::vector<Index> near_host_;  // the same list on the host
   Index near_solid_count_ = 0;
   core::Buffer<float, B> link_q_;           // Q per near-solid cell
   mutable core::Buffer<float, B> link_in_;  // Q per near-solid cell
-  mutable bool links_stale_ = false;
+  mutable bool links_stale_ = true;
   std::array<std::function<bool(const std::array<double, 3>&)>, kMaxMaterials> surfaces_{};
   GroundPlane ground_;
   int ground_layers_ = 0;

@@ -1,6 +1,8 @@
 #pragma once
 /// scenarios/case_support.hpp — what the validation cases share: common settings, a measured
 /// quantity against its reference, timing, and running to a steady state.
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -68,6 +70,22 @@ inline lbm::SolverConfig base_config(const Common& c, core::Extent3 e, double ta
   cfg.collision = c.collision;
   cfg.smagorinsky_c = c.smagorinsky_c;
   return cfg;
+}
+
+/// Largest |u − u_ref| (Euclidean) over the non-solid cells, without the far-field face cells
+/// themselves when skip_open.
+template <class S>
+double max_velocity_deviation(const S& s, std::array<double, 3> u_ref, bool skip_open) {
+  const auto field = s.macroscopic_field();
+  const auto& fl = s.host_flags();
+  double worst = 0.0;
+  for (std::size_t m = 0; m < field.size(); ++m) {
+    const auto type = lbm::flag_type(fl[m]);
+    if (type == lbm::kSolid || (skip_open && type == lbm::kOpen)) continue;
+    const double dx = field[m].ux - u_ref[0], dy = field[m].uy - u_ref[1], dz = field[m].uz - u_ref[2];
+    worst = std::max(worst, std::sqrt(dx * dx + dy * dy + dz * dz));
+  }
+  return worst;
 }
 
 }  // namespace gyro::scenarios

@@ -130,19 +130,12 @@ json ground_frame(ParamReader& p, const Common& c) {
   s.initialize_uniform(1.0, {-speed, 0, 0});
   const auto t0 = Clock::now();
   core::Progress progress("ground_frame", double(steps), double(s.grid().n_cells));
-  double worst = 0.0;
   for (long n = 0; n < steps; n += 100) {
     s.run(std::min(100L, steps - n));
     progress.update(double(s.step_count()), s.step_count());
   }
   progress.finish(double(s.step_count()), s.step_count());
-  const auto field = s.macroscopic_field();
-  const auto& fl = s.host_flags();
-  for (std::size_t m = 0; m < field.size(); ++m) {
-    if (lbm::flag_type(fl[m]) == lbm::kSolid) continue;
-    const double dx = field[m].ux + speed, dy = field[m].uy, dz = field[m].uz;
-    worst = std::max(worst, std::sqrt(dx * dx + dy * dy + dz * dz) / speed);
-  }
+  const double worst = max_velocity_deviation(s, {-speed, 0, 0}, false) / speed;
   json out = {{"passed", true}};
   metric(out, "max_deviation", worst, 0.0, worst, 1e-3,
          "uniform flow u = u∞ (air at rest over the ground; issue 3: max |u − u∞| ≤ 1e-3 |u∞|)");
@@ -176,16 +169,10 @@ json accelerating_frame(ParamReader& p, const Common& c) {
     s.set_frame({u_inf, 0, 0}, {ramping ? -du : 0.0, 0, 0});
     s.step();
     if ((n + 1) % 100 == 0 || n + 1 == ramp + hold) {
-      const auto field = s.macroscopic_field();
-      const auto& fl = s.host_flags();
-      for (std::size_t mm = 0; mm < field.size(); ++mm) {
-        if (lbm::flag_type(fl[mm]) == lbm::kOpen) continue;  // the far-field cells themselves
-        const auto& m = field[mm];
-        // Guo's velocity includes half the force of the step: u = u∞ + ½ du while ramping
-        const double expect = u_inf + (ramping ? 0.5 * du : 0.0);
-        const double d = std::sqrt((m.ux - expect) * (m.ux - expect) + m.uy * m.uy + m.uz * m.uz);
-        worst = std::max(worst, d / u_final);
-      }
+      // Guo's velocity includes half the force of the step: u = u∞ + ½ du while ramping; the
+      // far-field face cells themselves are left out
+      const double expect = u_inf + (ramping ? 0.5 * du : 0.0);
+      worst = std::max(worst, max_velocity_deviation(s, {expect, 0, 0}, true) / u_final);
     }
   }
   json out = {{"passed", true}};

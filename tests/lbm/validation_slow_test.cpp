@@ -4,20 +4,19 @@
 #include "scenarios/params.hpp"
 #include "scenarios/validation_cases.hpp"
 
-TEST(ValidationSlow, SphereRe100SchillerNaumann) {
-  const std::string file = std::string(GYRO_SOURCE_DIR) + "/scenarios/validation/sphere.toml";
+namespace {
+/// Runs scenarios/validation/NAME.toml and expects every metric within its tolerance.
+void expect_case_passes(const std::string& name) {
+  const std::string file = std::string(GYRO_SOURCE_DIR) + "/scenarios/validation/" + name + ".toml";
   toml::table t = gyro::scenarios::load_toml(file);
   const auto r = gyro::scenarios::run_validation_case(t, file);
-  for (const auto& [name, m] : r["metrics"].items())
-    EXPECT_TRUE(m["passed"].get<bool>()) << name << ": " << m.dump();
+  for (const auto& [metric, m] : r["metrics"].items())
+    EXPECT_TRUE(m["passed"].get<bool>()) << metric << ": " << m.dump();
 }
+}  // namespace
+
+TEST(ValidationSlow, SphereRe100SchillerNaumann) { expect_case_passes("sphere"); }
 
 // issue 3: a jet onto the ground, pressure integral against the jet's momentum flux (not yet within
 // 3 %: see docs/VALIDATION.md)
-TEST(ValidationSlow, GroundStagnationMomentumBalance) {
-  const std::string file = std::string(GYRO_SOURCE_DIR) + "/scenarios/validation/ground_stagnation.toml";
-  toml::table t = gyro::scenarios::load_toml(file);
-  const auto r = gyro::scenarios::run_validation_case(t, file);
-  for (const auto& [name, m] : r["metrics"].items())
-    EXPECT_TRUE(m["passed"].get<bool>()) << name << ": " << m.dump();
-}
+TEST(ValidationSlow, GroundStagnationMomentumBalance) { expect_case_passes("ground_stagnation"); }
