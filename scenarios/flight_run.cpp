@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/log.hpp"
+#include "scenarios/flight_plots.hpp"
 #include "scenarios/flight_scenario.hpp"
 #include "scenarios/run_output.hpp"
 #include "scenarios/simulation.hpp"
@@ -157,6 +158,16 @@ int run_sweep(const toml::table& scenario, const std::string& file, const std::v
         csv << cell(results[r], columns[k]) << (k + 1 < std::size(columns) ? "," : "\n");
     }
     out.write_atomic("sweep.csv", csv.str());
+    try {  // the picture follows the table after every case; a failure to draw only warns
+      std::vector<std::string> keys;
+      for (const auto& a : axes) keys.push_back(a.key);
+      plot_sweep(
+          keys, std::vector<std::vector<double>>(combos.begin(), combos.begin() + std::ptrdiff_t(c) + 1),
+          std::vector<json>(results.begin(), results.begin() + std::ptrdiff_t(c) + 1), dir / "sweep.png",
+          core::fmt("sweep of {} ({} of {} cases)", fs::path(file).stem().string(), c + 1, combos.size()));
+    } catch (const std::exception& e) {
+      core::log_info("warning: sweep.png not drawn: {}", e.what());
+    }
   }
   core::log_info("sweep: {} cases, {} failed; wrote {}/sweep.csv", combos.size(), failed, dir.string());
   return failed;

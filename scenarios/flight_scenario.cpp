@@ -1,5 +1,6 @@
 #include "scenarios/flight_scenario.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <numbers>
 
@@ -145,6 +146,24 @@ FlightScenario read_flight_scenario(toml::table& scenario, const std::string& fi
   {
     ParamReader o(top.table("outputs"), file, "outputs.");
     f.history_interval_s = o.number("history_interval_s", 0.05, 1e-6, 1e3);
+    f.plots = o.boolean("plots", true);
+    FrameSpec& fr = f.frames;
+    fr.times_s = o.numbers("frames", {}, 0.0, 1e6);
+    if (!std::is_sorted(fr.times_s.begin(), fr.times_s.end()) ||
+        std::adjacent_find(fr.times_s.begin(), fr.times_s.end()) != fr.times_s.end())
+      o.reject("frames", "times must increase strictly");
+    fr.fields = o.choices("frame_fields", fr.fields, {"speed", "ux", "uy", "uz", "vorticity", "cp"});
+    fr.planes = o.choices("frame_planes", fr.planes, {"xz", "xy", "yz"});
+    const auto size = o.numbers("frame_size_px", {1280, 720}, 64, 8192);
+    if (size.size() != 2) o.reject("frame_size_px", "must hold two numbers [width, height]");
+    fr.width_px = int(size[0]), fr.height_px = int(size[1]);
+    fr.ground_velocity = o.choice("frame_velocity", "ground", {"ground", "aircraft"}) == "ground";
+    fr.arrows = o.boolean("frame_arrows", false);
+    fr.contour_levels = o.integer("frame_contour_levels", 8, 0, 50);
+    const double vmax = o.number("frame_speed_max_m_s", 0.0, 0.0, 1e3);
+    if (vmax > 0) fr.speed_max_m_s = vmax;
+    if (!fr.times_s.empty() && (fr.fields.empty() || fr.planes.empty()))
+      o.reject(fr.fields.empty() ? "frame_fields" : "frame_planes", "is empty while frames are asked for");
     o.finish();
   }
   top.finish();

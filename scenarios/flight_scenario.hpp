@@ -10,6 +10,7 @@
 #include "dynamics/rigid_body.hpp"
 #include "lbm/solver.hpp"
 #include "scenarios/aircraft.hpp"
+#include "scenarios/flight_frames.hpp"
 #include "scenarios/schedule.hpp"
 
 namespace gyro::scenarios {
@@ -90,6 +91,8 @@ struct FlightScenario {
   std::vector<Event> events;
   StopRule stop;
   double history_interval_s = 0.05;
+  FrameSpec frames;
+  bool plots = true;  // history.png at the end
   Vec3 wind_m_s = Vec3::Zero();
 };
 

@@ -16,6 +16,7 @@
 #include "core/log.hpp"
 #include "scenarios/bench.hpp"
 #include "scenarios/bench_actuator.hpp"
+#include "scenarios/bench_frames.hpp"
 #include "scenarios/flight_run.hpp"
 #include "scenarios/params.hpp"
 #include "scenarios/run_output.hpp"
@@ -108,6 +109,9 @@ int main(int argc, char** argv) {
   bool no_actuator = false, actuator_only = false;
   bench->add_flag("--no-actuator", no_actuator, "skip the actuator-step cost (rotor + propeller at 128^3)");
   bench->add_flag("--actuator-only", actuator_only, "only the actuator-step cost");
+  bool no_frames = false, frames_only = false;
+  bench->add_flag("--no-frames", no_frames, "skip the flow-picture cost (1280x720)");
+  bench->add_flag("--frames-only", frames_only, "only the flow-picture cost");
 
   auto* cases = app.add_subcommand("cases", "list the validation cases");
 
@@ -144,10 +148,21 @@ int main(int argc, char** argv) {
       for (int t : bo.threads)
         if (t < 1 || t > 1024)
           throw core::ConfigError(core::fmt("bench: --threads {}; allowed: 1 … 1024", t));
-      const auto rows = actuator_only ? std::vector<scenarios::BenchRow>{} : scenarios::run_bench(bo);
+      const bool only = actuator_only || frames_only;
+      const auto rows = only ? std::vector<scenarios::BenchRow>{} : scenarios::run_bench(bo);
       nlohmann::json j = nlohmann::json::parse(scenarios::format_bench(rows, true));
-      std::string text = actuator_only ? "" : scenarios::format_bench(rows, false);
-      if (!no_actuator) {
+      std::string text = only ? "" : scenarios::format_bench(rows, false);
+      if (!no_frames && !actuator_only) {
+        const auto fc = scenarios::measure_frame_cost(80, 1280, 720, 7);
+        j["frames"] = {
+            {"width", fc.width},     {"height", fc.height},       {"plane", {fc.plane_nx, fc.plane_nz}},
+            {"repeats", fc.repeats}, {"read_plane_s", fc.read_s}, {"picture_s", fc.picture_s}};
+        text += core::fmt(
+            "flow picture {}x{} px of a {}x{} plane (speed with arrows, vorticity; median of {}): reading "
+            "the plane {:.3f} s, each picture {:.3f} s (budget 0.5 s)\n",
+            fc.width, fc.height, fc.plane_nx, fc.plane_nz, fc.repeats, fc.read_s, fc.picture_s);
+      }
+      if (!no_actuator && !frames_only) {
         const int t = *std::max_element(bo.threads.begin(), bo.threads.end());
         const auto a = scenarios::measure_actuator_cost(128, t, std::max(2.0, 3 * bo.min_seconds));
         j["actuator"] = {{"size", a.size},

@@ -1,5 +1,6 @@
 #include "scenarios/params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -91,6 +92,31 @@ std::string ParamReader::text(const std::string& key, const std::string& fallbac
   }
   if (!n->is_string()) fail(key, "must be a string");
   return *n->value<std::string>();
+}
+
+std::vector<std::string> ParamReader::choices(const std::string& key, std::vector<std::string> fallback,
+                                              std::initializer_list<const char*> allowed) {
+  seen_.insert(key);
+  std::string list;
+  for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string("\"") + a + "\"";
+  const toml::node* n = t_.get(key);
+  if (!n) {
+    toml::array a;
+    for (const std::string& x : fallback) a.push_back(x);
+    t_.insert_or_assign(key, a);
+    return fallback;
+  }
+  const toml::array* a = n->as_array();
+  if (!a) fail(key, "must be an array of strings, each one of " + list);
+  std::vector<std::string> out;
+  for (const auto& e : *a) {
+    auto v = e.value<std::string>();
+    if (!v) fail(key, "must be an array of strings, each one of " + list);
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* x) { return *v == x; }))
+      fail(key, "holds \"" + *v + "\"; allowed: " + list);
+    out.push_back(*v);
+  }
+  return out;
 }
 
 std::vector<double> ParamReader::numbers(const std::string& key, std::vector<double> fallback, double min,

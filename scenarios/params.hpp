@@ -23,6 +23,9 @@ class ParamReader {
   std::string choice(const std::string& key, const std::string& fallback,
                      std::initializer_list<const char*> allowed);
   std::string text(const std::string& key, const std::string& fallback);
+  /// An array of strings, each one of `allowed`.
+  std::vector<std::string> choices(const std::string& key, std::vector<std::string> fallback,
+                                   std::initializer_list<const char*> allowed);
   std::vector<double> numbers(const std::string& key, std::vector<double> fallback, double min, double max);
   /// Rows of `width` numbers each ([[t, v], ...]); every number within [min, max]. Required.
   std::vector<std::vector<double>> rows(const std::string& key, std::size_t width, double min, double max);

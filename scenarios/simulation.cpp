@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 
@@ -12,6 +13,8 @@
 #include "core/format.hpp"
 #include "core/log.hpp"
 #include "lbm/bodies.hpp"
+#include "scenarios/flight_frames.hpp"
+#include "scenarios/flight_plots.hpp"
 
 namespace gyro::scenarios {
 
@@ -49,6 +52,12 @@ struct EventState {
   std::optional<double> due_s;
   bool done = false;
 };
+
+/// A disc's rim in picture axes.
+DiscOutline disc_outline(const PictureAxes& axes, const actuator::HubPose& pose, double radius_m) {
+  return {axes.from_lattice_m(pose.centre_m), radius_m * (pose.hub_to_world * Vec3::UnitX()),
+          radius_m * (pose.hub_to_world * Vec3::UnitY())};
+}
 
 /// Height of the lowest gear point above the runway z = 0.
 double gear_height_m(const Aircraft& a, const dynamics::BodyState& s) {
@@ -171,6 +180,10 @@ json fly(const FlightScenario& f, const RunOutput& out) {
   std::vector<std::pair<double, double>> rotor_rpm_trace;  // (t, rpm) after liftoff, for the climb figure
   json status = "completed";
   std::string error;
+  const std::string scenario_name = std::filesystem::path(f.file).stem().string();
+  std::size_t next_frame = 0;
+  double frame_wall_max = 0.0;
+  json frame_files = json::array();
 
   try {
     for (long n = 0;; ++n) {
@@ -346,6 +359,31 @@ json fly(const FlightScenario& f, const RunOutput& out) {
         }
       }
 
+      // flow pictures at the listed times (the flow after this step, t within dt/2 of the time asked)
+      while (next_frame < f.frames.times_s.size() && t + 0.5 * dt >= f.frames.times_s[next_frame]) {
+        const auto w0 = Clock::now();
+        const PictureAxes axes{cg_lat, dx, st.position_m.z()};
+        const Vec3 frame_v = f.frames.ground_velocity ? Vec3(st.velocity_m_s) : Vec3::Zero();
+        std::vector<FlowPlane> planes;
+        for (const std::string& p : f.frames.planes)
+          planes.push_back(read_plane(s, p, rpose.centre_m / dx, axes, units, frame_v,
+                                      st.spin_rad_s[0] * radius, kFuselageMaterial));
+        const FrameScene scene{
+            scenario_name,
+            t,
+            {disc_outline(axes, rpose, radius), disc_outline(axes, ppose, ac.propeller.geometry.radius_m)}};
+        const double requested = f.frames.times_s[next_frame];
+        write_frames(f.frames, planes, scene, requested, out.dir() / "frames");
+        const double took = std::chrono::duration<double>(Clock::now() - w0).count();
+        frame_wall_max = std::max(frame_wall_max, took);
+        for (const auto& p : f.frames.planes)
+          for (const auto& fld : f.frames.fields)
+            frame_files.push_back(core::fmt("frames/{}_{}_t{:.2f}.png", fld, p, requested));
+        core::log_info("frame t = {:.2f} s: {} picture(s) in {:.2f} s", t,
+                       f.frames.planes.size() * f.frames.fields.size(), took);
+        ++next_frame;
+      }
+
       if (t + 1e-12 >= next_history) {
         next_history += f.history_interval_s;
         const auto& fl = rs.flap;
@@ -474,7 +512,20 @@ json fly(const FlightScenario& f, const RunOutput& out) {
   sum["grid_viscosity_m2_s"] = nu_eff;
   sum["fuselage_cells"] = fuselage_cells;
   sum["fuselage_loads"] = ac.fuselage_loads == FuselageLoads::Flow ? "flow" : "drag_area";
+  sum["frames"] = frame_files;
+  sum["frame_wall_time_max_s"] = frame_wall_max;
+  if (next_frame < f.frames.times_s.size())
+    core::log_info("{} frame time(s) from t = {} s on lie after the end of the flight: not drawn",
+                   f.frames.times_s.size() - next_frame, f.frames.times_s[next_frame]);
   out.write_atomic("summary.json", sum.dump(2) + "\n");
+  if (f.plots) {  // the numbers are saved already: a picture that cannot be drawn only warns
+    try {
+      plot_history(out.dir() / "history.csv", out.dir() / "history.png",
+                   core::fmt("{} — {} ({})", scenario_name, ac.name, status.get<std::string>()));
+    } catch (const std::exception& e) {
+      core::log_info("warning: history.png not drawn: {}", e.what());
+    }
+  }
   if (status == "failed") throw core::SimulationError(error);
   return sum;
 }

@@ -1,11 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# `unit_tests` builds only what `ctest -L unit` runs (the sanitizer stage of CI builds just that).
+add_custom_target(unit_tests)
+add_dependencies(unit_tests gyrosim)
+
 # gyro_test(NAME LABEL SOURCES...): one GoogleTest executable, its tests registered with CTest.
 function(gyro_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE gyro_scenarios GTest::gtest_main)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  if(label STREQUAL "unit")
+    add_dependencies(unit_tests ${name})
+  endif()
 endfunction()
 
 gyro_test(core_test unit core/units_test.cpp core/atmosphere_test.cpp core/backend_test.cpp core/frames_test.cpp)
@@ -18,7 +25,9 @@ target_compile_definitions(actuator_test PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOUR
 gyro_test(actuator_validation_test validation actuator/blade_element_test.cpp)
 gyro_test(dynamics_test unit dynamics/landing_gear_test.cpp)
 gyro_test(dynamics_validation_test validation dynamics/rigid_body_test.cpp)
-gyro_test(scenarios_test unit scenarios/params_test.cpp scenarios/cli_test.cpp scenarios/flight_test.cpp)
+gyro_test(render_test unit render/render_test.cpp)
+gyro_test(scenarios_test unit scenarios/params_test.cpp scenarios/cli_test.cpp scenarios/flight_test.cpp
+          scenarios/frames_test.cpp)
 target_compile_definitions(scenarios_test PRIVATE GYRO_TEST_BAD_TOML="${PROJECT_SOURCE_DIR}/tests/scenarios/data/bad.toml")
 target_compile_definitions(scenarios_test PRIVATE GYROSIM_EXE="$<TARGET_FILE:gyrosim>"
                                                   GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

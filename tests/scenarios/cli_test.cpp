@@ -10,6 +10,8 @@
 #include <sstream>
 #include <vector>
 
+#include "render/image.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -187,6 +189,42 @@ TEST(CliFlight, BadScenarioStopsBeforeTheFirstStep) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// Frames at the times asked (t within dt/2), of the size asked, PNG files that read back; a time past the
+// end of the flight is reported, not drawn; history.png after the run; a wrong field name stops the run.
+TEST(CliFlight, FramesAndPlotsAreWritten) {
+  const fs::path out = fresh_dir("flight_frames");
+  auto r = gyrosim(
+      "run " + kData + "tiny_flight.toml --set stop.time_s=0.3 --set 'outputs.frames=[0.1, 0.25, 5]' " +
+      "--set 'outputs.frame_fields=[\"speed\", \"cp\"]' --set 'outputs.frame_size_px=[320, 200]' --out " +
+      out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"frames/speed_xz_t0.10.png", "frames/cp_xz_t0.10.png", "frames/speed_xz_t0.25.png",
+                        "frames/cp_xz_t0.25.png"}) {
+    ASSERT_TRUE(fs::exists(out / f)) << f;
+    const gyro::render::Image img = gyro::render::read_png(out / f);
+    EXPECT_EQ(img.width, 320);
+    EXPECT_EQ(img.height, 200);
+  }
+  EXPECT_FALSE(fs::exists(out / "frames/speed_xz_t5.00.png"));
+  EXPECT_NE(r.err.find("after the end of the flight"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out / "history.png"));
+  std::ifstream in(out / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["frames"].size(), 4u);
+  EXPECT_LT(s["frame_wall_time_max_s"].get<double>(), 5.0);  // sanity only; the 0.5 s budget is in BENCHMARKS
+
+  r = gyrosim(
+      "run " + kData +
+      "tiny_flight.toml --set 'outputs.frames=[0.1]' --set 'outputs.frame_fields=[\"speeed\"]' --out " +
+      out.string() + "_bad");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("outputs.frame_fields"), std::string::npos) << r.err;
+  r = gyrosim("run " + kData + "tiny_flight.toml --set 'outputs.frames=[0.2, 0.1]' --out " + out.string() +
+              "_bad");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("outputs.frames"), std::string::npos) << r.err;
+}
+
 // A sweep keeps each finished case: the second invocation recomputes nothing.
 TEST(CliFlight, SweepIsResumable) {
   const fs::path out = fresh_dir("sweep");
@@ -201,6 +239,7 @@ TEST(CliFlight, SweepIsResumable) {
   int rows = 0;
   while (std::getline(csv, row)) ++rows;
   EXPECT_EQ(rows, 2);
+  EXPECT_EQ(gyro::render::read_png(out / "sweep.png").width, 1280);  // the sweep's picture
   const auto summary = out / "case_time_s=0.1" / "summary.json";
   ASSERT_TRUE(fs::exists(summary));
   const auto stamp = fs::last_write_time(summary);

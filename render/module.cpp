@@ -1,5 +1,0 @@
-#include "render/module.hpp"
-
-namespace gyro::render {
-const char* module_name() { return "render"; }
-}  // namespace gyro::render
