@@ -5,9 +5,11 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <numbers>
 
 #include "core/error.hpp"
 #include "render/font.hpp"
@@ -137,6 +139,77 @@ void Canvas::polyline(const std::vector<Point2>& pts, Rgba c, double width, bool
 
 void Canvas::rect_outline(double x0, double y0, double x1, double y1, Rgba c, double width) {
   polyline({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, c, width, true);
+}
+
+void Canvas::begin_3d(const Camera3D& cam) {
+  activate();
+  using V = Eigen::Vector3d;
+  const V eye(cam.eye[0], cam.eye[1], cam.eye[2]), target(cam.target[0], cam.target[1], cam.target[2]);
+  const V f = (target - eye).normalized();
+  const V s = f.cross(V(cam.up[0], cam.up[1], cam.up[2])).normalized();
+  const V u = s.cross(f);
+  // glFrustum for the vertical field of view; the model-view matrix of gluLookAt, column-major
+  const double top = cam.near_m * std::tan(0.5 * cam.fov_y_deg * std::numbers::pi / 180.0);
+  const double right = top * double(width_) / double(height_);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-right, right, -top, top, cam.near_m, cam.far_m);
+  glMatrixMode(GL_MODELVIEW);
+  const double m[16] = {s.x(), u.x(), -f.x(), 0, s.y(),       u.y(),       -f.y(),     0,
+                        s.z(), u.z(), -f.z(), 0, -s.dot(eye), -u.dot(eye), f.dot(eye), 1};
+  glLoadMatrixd(m);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_LINE_SMOOTH);  // smooth lines blend and ignore depth order
+  glEnable(GL_NORMALIZE);
+  glShadeModel(GL_SMOOTH);
+  // the light, fixed in eye space: up and to the left of the viewer
+  glPushMatrix();
+  glLoadIdentity();
+  const float dir[4] = {-0.4f, 0.6f, 0.7f, 0.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, dir);
+  glPopMatrix();
+  const float white[4] = {0.75f, 0.75f, 0.75f, 1.0f}, ambient[4] = {0.35f, 0.35f, 0.35f, 1.0f};
+  glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glEnable(GL_LIGHT0);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  glEnable(GL_COLOR_MATERIAL);
+}
+
+void Canvas::mesh(const Mesh& m, Rgba c) {
+  if (m.positions.empty()) return;
+  glEnable(GL_LIGHTING);
+  set_colour(c);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, m.positions.data());
+  glNormalPointer(GL_FLOAT, 0, m.normals.data());
+  glDrawArrays(GL_TRIANGLES, 0, GLsizei(m.positions.size()));
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisable(GL_LIGHTING);
+}
+
+void Canvas::lines_3d(const std::vector<std::array<float, 3>>& endpoints, Rgba c, double width) {
+  if (endpoints.empty()) return;
+  set_colour(c);
+  glLineWidth(float(width));
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, endpoints.data());
+  glDrawArrays(GL_LINES, 0, GLsizei(endpoints.size()));
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+void Canvas::end_3d() {
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_COLOR_MATERIAL);
+  glEnable(GL_LINE_SMOOTH);
+  g_active = nullptr;  // activate() sets the pixel projection again
+  activate();
 }
 
 void Canvas::clip(int x0, int y0, int x1, int y1) {

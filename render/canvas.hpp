@@ -8,10 +8,18 @@
 
 #include "render/field2d.hpp"
 #include "render/image.hpp"
+#include "render/isosurface.hpp"
 
 namespace gyro::render {
 
 enum class Align { Left, Centre, Right };
+
+/// A perspective camera (world coordinates, metres).
+struct Camera3D {
+  std::array<double, 3> eye{10, 10, 10}, target{0, 0, 0}, up{0, 0, 1};
+  double fov_y_deg = 35.0;
+  double near_m = 0.1, far_m = 1000.0;
+};
 
 class Canvas {
  public:
@@ -40,6 +48,14 @@ class Canvas {
   void text_vertical(double x, double y, const std::string& utf8, int pixel_size, Rgba c);
   /// Width in pixels the text takes.
   static int text_width(const std::string& utf8, int pixel_size);
+
+  /// 3-D drawing from here until end_3d(): perspective from `camera`, depth test, one white light
+  /// from over the camera's left shoulder plus ambient light, both faces lit.
+  void begin_3d(const Camera3D& camera);
+  void mesh(const Mesh& m, Rgba colour);
+  void lines_3d(const std::vector<std::array<float, 3>>& endpoints, Rgba colour, double width);
+  /// Back to pixel coordinates (text, 2-D overlays drawn on top).
+  void end_3d();
 
   /// What has been drawn (waits for GL to finish).
   Image image() const;

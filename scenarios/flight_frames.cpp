@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "render/slice_view.hpp"
+#include "render/view3d.hpp"
 
 namespace gyro::scenarios {
 
@@ -36,6 +37,7 @@ FieldLook look(const std::string& field, bool ground) {
   const std::string rel = ground ? "" : ", aircraft frame";
   if (field == "speed") return {"|u| (m/s" + rel + ")", render::ColorMapKind::Viridis};
   if (field == "vorticity") return {"|ω| (1/s)", render::ColorMapKind::Viridis};
+  if (field == "q") return {"Q (1/s²)", render::ColorMapKind::CoolWarm};
   if (field == "cp") return {"C_p (on tip speed)", render::ColorMapKind::CoolWarm};
   const int axis = field == "ux" ? 0 : field == "uy" ? 1 : 2;
   return {std::string("u_") + axis_name(axis) + " (m/s" + rel + ")", render::ColorMapKind::CoolWarm};
@@ -109,6 +111,8 @@ double write_frames(const FrameSpec& spec, const std::vector<FlowPlane>& planes,
           f.values[p] = std::sqrt(fp.u[p] * fp.u[p] + fp.v[p] * fp.v[p] + fp.w[p] * fp.w[p]);
         else if (field == "vorticity")
           f.values[p] = fp.vorticity[p];
+        else if (field == "q")
+          f.values[p] = fp.q[p];
         else if (field == "cp")
           f.values[p] = fp.cp[p];
         else {
@@ -132,6 +136,8 @@ double write_frames(const FrameSpec& spec, const std::vector<FlowPlane>& planes,
       for (std::size_t k = first_disc; k < first_disc + scene.discs.size(); ++k)
         overlays[k].colour = dark_map ? render::Rgba{255, 255, 255, 230} : render::Rgba{20, 20, 20, 230};
       if (field == "speed" && spec.speed_max_m_s) st.min = 0.0, st.max = *spec.speed_max_m_s;
+      if (const auto r = spec.ranges.find(field); r != spec.ranges.end())
+        st.min = r->second.first, st.max = r->second.second;
       render::ArrowField arrows;
       if (spec.arrows) {
         arrows.u = fp.shape, arrows.v = fp.shape;
@@ -142,6 +148,102 @@ double write_frames(const FrameSpec& spec, const std::vector<FlowPlane>& planes,
     }
   }
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+namespace {
+std::vector<float> field_values(const FlowVolume& v, const std::string& field) {
+  if (field == "vorticity") return v.vorticity;
+  if (field == "q") return v.q;
+  if (field == "cp") return v.cp;
+  if (field == "ux" || field == "uy" || field == "uz") return v.u[std::size_t(field[1] - 'x')];
+  std::vector<float> out(v.u[0].size());
+  for (std::size_t p = 0; p < out.size(); ++p)
+    out[p] = std::sqrt(v.u[0][p] * v.u[0][p] + v.u[1][p] * v.u[1][p] + v.u[2][p] * v.u[2][p]);
+  return out;
+}
+
+/// ½ of the 99.5th percentile of the finite values (of |f| for signed fields but Q, whose vortex cores
+/// are its positive values): a level that shows the strong structures whatever the flow's scale.
+double automatic_level(std::vector<float> values, const std::string& field) {
+  const bool absolute = field == "ux" || field == "uy" || field == "uz" || field == "cp";
+  std::vector<float> finite;
+  for (float x : values)
+    if (std::isfinite(x)) finite.push_back(absolute ? std::abs(x) : x);
+  if (finite.empty()) return 0.0;
+  const std::size_t at = std::min(finite.size() - 1, std::size_t(0.995 * double(finite.size())));
+  std::nth_element(finite.begin(), finite.begin() + std::ptrdiff_t(at), finite.end());
+  return 0.5 * double(finite[at]);
+}
+
+render::Mesh quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  render::Mesh m;
+  const Vec3 n = (b - a).cross(d - a).normalized();
+  for (const Vec3* p : {&a, &b, &c, &a, &c, &d}) {
+    m.positions.push_back({float(p->x()), float(p->y()), float(p->z())});
+    m.normals.push_back({float(n.x()), float(n.y()), float(n.z())});
+  }
+  return m;
+}
+}  // namespace
+
+std::map<std::string, double> write_views(const FrameSpec& spec, const FlowVolume& v, const FrameScene& scene,
+                                          double requested_t, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  const render::ScalarField3D& g = v.shape;
+  const double x1 = g.x0 + (g.nx - 1) * g.dx, y1 = g.y0 + (g.ny - 1) * g.dx;
+
+  // the fuselage, the runway with a 5 m grid, the discs' rims
+  render::ScalarField3D body = g;
+  body.values = v.body;
+  std::vector<render::ViewObject> fixed{{render::isosurface(body, 0.5), {110, 110, 115, 255}}};
+  fixed.push_back({quad(Vec3(g.x0, g.y0, 0), Vec3(x1, g.y0, 0), Vec3(x1, y1, 0), Vec3(g.x0, y1, 0)),
+                   {196, 186, 166, 255}});
+  render::ViewLines grid{{}, {150, 140, 125, 255}, 1.0};
+  const float lift = float(0.01 * g.dx);  // just above the runway, against depth fighting
+  for (double x = std::ceil(g.x0 / 5) * 5; x <= x1; x += 5)
+    grid.endpoints.insert(grid.endpoints.end(), {{float(x), float(g.y0), lift}, {float(x), float(y1), lift}});
+  for (double y = std::ceil(g.y0 / 5) * 5; y <= y1; y += 5)
+    grid.endpoints.insert(grid.endpoints.end(), {{float(g.x0), float(y), lift}, {float(x1), float(y), lift}});
+  render::ViewLines rims{{}, {20, 20, 20, 255}, 2.0};
+  for (const DiscOutline& d : scene.discs)
+    for (int k = 0; k < 72; ++k) {
+      const double t0 = 2 * std::numbers::pi * k / 72, t1 = 2 * std::numbers::pi * (k + 1) / 72;
+      for (double t : {t0, t1}) {
+        const Vec3 p = d.centre + std::cos(t) * d.e1 + std::sin(t) * d.e2;
+        rims.endpoints.push_back({float(p.x()), float(p.y()), float(p.z())});
+      }
+    }
+
+  render::ViewStyle st;
+  st.width = spec.width_px, st.height = spec.height_px;
+  st.target = {scene.hub_m.x(), scene.hub_m.y(), scene.hub_m.z()};
+  st.azimuth_deg = spec.view_azimuth_deg, st.elevation_deg = spec.view_elevation_deg;
+  st.distance_m = spec.view_distance_r * scene.rotor_radius_m;
+  std::map<std::string, double> levels;
+  for (const std::string& field : spec.view_fields) {
+    render::ScalarField3D f = g;
+    f.values = field_values(v, field);
+    const auto it = spec.iso_levels.find(field);
+    const double level = it != spec.iso_levels.end() ? it->second : automatic_level(f.values, field);
+    levels[field] = level;
+    std::vector<render::ViewObject> objects = fixed;
+    objects.push_back({render::isosurface(f, level), {70, 150, 200, 255}});
+    const std::string unit = field == "vorticity" ? " 1/s"
+                             : field == "q"       ? " 1/s²"
+                             : field == "cp"      ? ""
+                                                  : " m/s";
+    const std::string symbol = field == "speed"       ? "|u|"
+                               : field == "vorticity" ? "|ω|"
+                               : field == "q"         ? "Q"
+                               : field == "cp"        ? "C_p"
+                                                      : std::string("u_") + field[1];
+    st.title = core::fmt("{} — t = {:.2f} s", scene.scenario, scene.time_s);
+    st.caption = core::fmt("iso-surface {} = {:.4g}{} ({} triangles); runway grid 5 m", symbol, level, unit,
+                           objects.back().mesh.triangles());
+    render::write_png(dir / core::fmt("{}_3d_t{:.2f}.png", field, requested_t),
+                      render::render_view(objects, {grid, rims}, st));
+  }
+  return levels;
 }
 
 }  // namespace gyro::scenarios

@@ -101,6 +101,14 @@ FlightScenario read_flight_scenario(toml::table& scenario, const std::string& fi
     top.reject("aircraft",
                "names " + aircraft_file + ", which is not a file (paths are relative to the scenario)");
   f.aircraft_table = load_toml(aircraft_file);
+  // "key=value" changes to the aircraft for this scenario (e.g. a stronger pre-rotator for a jump)
+  for (const std::string& a : top.strings("aircraft_set", {})) {
+    try {
+      apply_override(f.aircraft_table, a);
+    } catch (const core::ConfigError& e) {
+      top.reject("aircraft_set", "\"" + a + "\": " + e.what());
+    }
+  }
   f.aircraft = read_aircraft(f.aircraft_table, aircraft_file);
   const std::string freedom = top.choice("freedom", "3dof", {"3dof", "6dof"});
   if (freedom == "6dof")
@@ -149,11 +157,49 @@ FlightScenario read_flight_scenario(toml::table& scenario, const std::string& fi
     f.plots = o.boolean("plots", true);
     FrameSpec& fr = f.frames;
     fr.times_s = o.numbers("frames", {}, 0.0, 1e6);
+    fr.at_events = o.strings("frames_at_events", {});
+    {
+      std::vector<std::string> names{"liftoff", "touchdown", "max_height"};
+      for (const Event& ev : f.events) names.push_back(ev.name);
+      for (const std::string& n : fr.at_events)
+        if (std::find(names.begin(), names.end(), n) == names.end()) {
+          std::string list;
+          for (const auto& a : names) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+          o.reject("frames_at_events",
+                   "names \"" + n + "\", which is no event of this scenario; allowed: " + list);
+        }
+    }
     if (!std::is_sorted(fr.times_s.begin(), fr.times_s.end()) ||
         std::adjacent_find(fr.times_s.begin(), fr.times_s.end()) != fr.times_s.end())
       o.reject("frames", "times must increase strictly");
-    fr.fields = o.choices("frame_fields", fr.fields, {"speed", "ux", "uy", "uz", "vorticity", "cp"});
+    fr.fields = o.choices("frame_fields", fr.fields, {"speed", "ux", "uy", "uz", "vorticity", "q", "cp"});
     fr.planes = o.choices("frame_planes", fr.planes, {"xz", "xy", "yz"});
+    fr.view_fields = o.choices("frame_views", {}, {"speed", "ux", "uy", "uz", "vorticity", "q", "cp"});
+    if (o.has_table("frame_ranges")) {
+      ParamReader rr(o.table("frame_ranges"), file, "outputs.frame_ranges.");
+      for (const char* field : {"speed", "ux", "uy", "uz", "vorticity", "q", "cp"})
+        if (rr.has(field)) {
+          const auto v = rr.numbers(field, {}, -1e9, 1e9);
+          if (v.size() != 2 || !(v[1] > v[0])) rr.reject(field, "must be [min, max] with min < max");
+          fr.ranges[field] = {v[0], v[1]};
+        }
+      rr.finish();
+    }
+    if (o.has_table("frame_iso_levels")) {
+      ParamReader iso(o.table("frame_iso_levels"), file, "outputs.frame_iso_levels.");
+      for (const char* field : {"speed", "ux", "uy", "uz", "vorticity", "q", "cp"})
+        if (iso.has(field)) fr.iso_levels[field] = iso.number(field, 0.0, -1e9, 1e9);
+      iso.finish();
+    }
+    fr.movie = o.boolean("movie", false);
+    fr.movie_fps = o.number("movie_fps", 2.0, 0.1, 60);
+    {
+      ParamReader view(o.table("frame_view"), file, "outputs.frame_view.");
+      fr.view_azimuth_deg = view.number("azimuth_deg", fr.view_azimuth_deg, -360, 360);
+      fr.view_elevation_deg = view.number("elevation_deg", fr.view_elevation_deg, -89, 89);
+      fr.view_distance_r = view.number("distance_r", fr.view_distance_r, 0.5, 100);
+      view.finish();
+    }
     const auto size = o.numbers("frame_size_px", {1280, 720}, 64, 8192);
     if (size.size() != 2) o.reject("frame_size_px", "must hold two numbers [width, height]");
     fr.width_px = int(size[0]), fr.height_px = int(size[1]);
@@ -162,8 +208,10 @@ FlightScenario read_flight_scenario(toml::table& scenario, const std::string& fi
     fr.contour_levels = o.integer("frame_contour_levels", 8, 0, 50);
     const double vmax = o.number("frame_speed_max_m_s", 0.0, 0.0, 1e3);
     if (vmax > 0) fr.speed_max_m_s = vmax;
-    if (!fr.times_s.empty() && (fr.fields.empty() || fr.planes.empty()))
-      o.reject(fr.fields.empty() ? "frame_fields" : "frame_planes", "is empty while frames are asked for");
+    if ((!fr.times_s.empty() || !fr.at_events.empty()) && fr.view_fields.empty() &&
+        (fr.fields.empty() || fr.planes.empty()))
+      o.reject(fr.fields.empty() ? "frame_fields" : "frame_planes",
+               "is empty while frames are asked for (and no frame_views either)");
     o.finish();
   }
   top.finish();

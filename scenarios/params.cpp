@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -94,11 +95,8 @@ std::string ParamReader::text(const std::string& key, const std::string& fallbac
   return *n->value<std::string>();
 }
 
-std::vector<std::string> ParamReader::choices(const std::string& key, std::vector<std::string> fallback,
-                                              std::initializer_list<const char*> allowed) {
+std::vector<std::string> ParamReader::strings(const std::string& key, std::vector<std::string> fallback) {
   seen_.insert(key);
-  std::string list;
-  for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string("\"") + a + "\"";
   const toml::node* n = t_.get(key);
   if (!n) {
     toml::array a;
@@ -107,15 +105,24 @@ std::vector<std::string> ParamReader::choices(const std::string& key, std::vecto
     return fallback;
   }
   const toml::array* a = n->as_array();
-  if (!a) fail(key, "must be an array of strings, each one of " + list);
   std::vector<std::string> out;
+  if (!a) fail(key, "must be an array of strings");
   for (const auto& e : *a) {
     auto v = e.value<std::string>();
-    if (!v) fail(key, "must be an array of strings, each one of " + list);
-    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* x) { return *v == x; }))
-      fail(key, "holds \"" + *v + "\"; allowed: " + list);
+    if (!v) fail(key, "must be an array of strings");
     out.push_back(*v);
   }
+  return out;
+}
+
+std::vector<std::string> ParamReader::choices(const std::string& key, std::vector<std::string> fallback,
+                                              std::initializer_list<const char*> allowed) {
+  std::vector<std::string> out = strings(key, std::move(fallback));
+  std::string list;
+  for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string("\"") + a + "\"";
+  for (const std::string& v : out)
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* x) { return v == x; }))
+      fail(key, "holds \"" + v + "\"; allowed: " + list);
   return out;
 }
 
@@ -244,9 +251,23 @@ void apply_override(toml::table& root, const std::string& assignment) {
       t->insert_or_assign(part, toml::table{});
       n = t->get(part);
     }
+    start = dot + 1;
+    if (toml::array* arr = n->as_array(); arr && arr->is_array_of_tables()) {
+      // an array of tables ([[events]]): the next part is the 0-based index
+      const auto dot2 = key.find('.', start);
+      const std::string index =
+          key.substr(start, dot2 == std::string::npos ? std::string::npos : dot2 - start);
+      char* end = nullptr;
+      const long k = std::strtol(index.c_str(), &end, 10);
+      if (index.empty() || *end != '\0' || k < 0 || std::size_t(k) >= arr->size() ||
+          dot2 == std::string::npos)
+        throw ConfigError(core::fmt("override '{}': '{}' holds {} tables; give {}.<0…{}>.<key>", assignment,
+                                    part, arr->size(), part, arr->size() == 0 ? 0 : arr->size() - 1));
+      n = arr->get(std::size_t(k));
+      start = dot2 + 1;
+    }
     if (!n->is_table()) throw ConfigError("override '" + assignment + "': '" + part + "' is not a table");
     t = n->as_table();
-    start = dot + 1;
   }
 }
 

@@ -23,6 +23,8 @@ class ParamReader {
   std::string choice(const std::string& key, const std::string& fallback,
                      std::initializer_list<const char*> allowed);
   std::string text(const std::string& key, const std::string& fallback);
+  /// An array of strings.
+  std::vector<std::string> strings(const std::string& key, std::vector<std::string> fallback);
   /// An array of strings, each one of `allowed`.
   std::vector<std::string> choices(const std::string& key, std::vector<std::string> fallback,
                                    std::initializer_list<const char*> allowed);

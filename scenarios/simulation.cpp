@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 
 #include "actuator/lattice_rotor.hpp"
@@ -14,6 +15,8 @@
 #include "core/log.hpp"
 #include "lbm/bodies.hpp"
 #include "scenarios/flight_frames.hpp"
+#include "scenarios/flight_metrics.hpp"
+#include "scenarios/flight_movie.hpp"
 #include "scenarios/flight_plots.hpp"
 
 namespace gyro::scenarios {
@@ -184,6 +187,44 @@ json fly(const FlightScenario& f, const RunOutput& out) {
   std::size_t next_frame = 0;
   double frame_wall_max = 0.0;
   json frame_files = json::array();
+  std::map<std::string, std::vector<double>> iso_levels;  // 3-D views: the level each frame used
+
+  // One set of pictures of the flow as it is after this step, named by `label_t`.
+  auto capture = [&](double label_t, const actuator::HubPose& rp, const actuator::HubPose& pp,
+                     const std::string& why) {
+    const auto w0 = Clock::now();
+    const PictureAxes axes{cg_lat, dx, st.position_m.z()};
+    const Vec3 frame_v = f.frames.ground_velocity ? Vec3(st.velocity_m_s) : Vec3::Zero();
+    const double tip = st.spin_rad_s[0] * radius;
+    std::vector<FlowPlane> planes;
+    for (const std::string& p : f.frames.planes)
+      planes.push_back(read_plane(s, p, rp.centre_m / dx, axes, units, frame_v, tip, kFuselageMaterial));
+    const FrameScene scene{
+        scenario_name,
+        t,
+        {disc_outline(axes, rp, radius), disc_outline(axes, pp, ac.propeller.geometry.radius_m)},
+        axes.from_lattice_m(rp.centre_m),
+        radius};
+    write_frames(f.frames, planes, scene, label_t, out.dir() / "frames");
+    if (!f.frames.view_fields.empty()) {
+      const auto levels = write_views(f.frames, read_volume(s, axes, units, frame_v, tip, kFuselageMaterial),
+                                      scene, label_t, out.dir() / "frames");
+      for (const auto& [field, level] : levels) iso_levels[field].push_back(level);
+    }
+    const double took = std::chrono::duration<double>(Clock::now() - w0).count();
+    frame_wall_max = std::max(frame_wall_max, took);
+    for (const auto& p : f.frames.planes)
+      for (const auto& fld : f.frames.fields)
+        frame_files.push_back(core::fmt("frames/{}_{}_t{:.2f}.png", fld, p, label_t));
+    for (const auto& fld : f.frames.view_fields)
+      frame_files.push_back(core::fmt("frames/{}_3d_t{:.2f}.png", fld, label_t));
+    core::log_info("frame t = {:.2f} s{}: {} picture(s) in {:.2f} s", t, why.empty() ? "" : " (" + why + ")",
+                   f.frames.planes.size() * f.frames.fields.size() + f.frames.view_fields.size(), took);
+  };
+  std::vector<std::string> fired;  // the events of this step, by name
+  double prev_vz = 0.0;
+  std::optional<double> failure_time;
+  std::vector<FlightSample> trace;
 
   try {
     for (long n = 0;; ++n) {
@@ -282,6 +323,7 @@ json fly(const FlightScenario& f, const RunOutput& out) {
         core::log_info("{} at t = {:.2f} s, x = {:.1f} m, {:.1f} km/h, rotor {:.0f} rpm",
                        up ? "liftoff" : "touchdown", e->time_s, e->distance_m - x0, 3.6 * e->ground_speed_m_s,
                        st.spin_rad_s[0] / kRpm);
+        fired.push_back(up ? "liftoff" : "touchdown");
         if (up) {
           liftoff = e;
           liftoff_rotor_rpm = st.spin_rad_s[0] / kRpm;
@@ -323,7 +365,11 @@ json fly(const FlightScenario& f, const RunOutput& out) {
         }
         if (es.due_s && t >= *es.due_s) {
           es.done = true;
-          if (ev.engine) engine_override = ev.engine;
+          fired.push_back(ev.name);
+          if (ev.engine) {
+            engine_override = ev.engine;
+            if (!failure_time && *ev.engine != actuator::EngineFailure::None) failure_time = t;
+          }
           if (ev.clutch) clutch_override = ev.clutch;
           if (ev.brake) brake_override = ev.brake;
           for (const ControlTarget& target : ev.targets) {
@@ -360,32 +406,23 @@ json fly(const FlightScenario& f, const RunOutput& out) {
       }
 
       // flow pictures at the listed times (the flow after this step, t within dt/2 of the time asked)
-      while (next_frame < f.frames.times_s.size() && t + 0.5 * dt >= f.frames.times_s[next_frame]) {
-        const auto w0 = Clock::now();
-        const PictureAxes axes{cg_lat, dx, st.position_m.z()};
-        const Vec3 frame_v = f.frames.ground_velocity ? Vec3(st.velocity_m_s) : Vec3::Zero();
-        std::vector<FlowPlane> planes;
-        for (const std::string& p : f.frames.planes)
-          planes.push_back(read_plane(s, p, rpose.centre_m / dx, axes, units, frame_v,
-                                      st.spin_rad_s[0] * radius, kFuselageMaterial));
-        const FrameScene scene{
-            scenario_name,
-            t,
-            {disc_outline(axes, rpose, radius), disc_outline(axes, ppose, ac.propeller.geometry.radius_m)}};
-        const double requested = f.frames.times_s[next_frame];
-        write_frames(f.frames, planes, scene, requested, out.dir() / "frames");
-        const double took = std::chrono::duration<double>(Clock::now() - w0).count();
-        frame_wall_max = std::max(frame_wall_max, took);
-        for (const auto& p : f.frames.planes)
-          for (const auto& fld : f.frames.fields)
-            frame_files.push_back(core::fmt("frames/{}_{}_t{:.2f}.png", fld, p, requested));
-        core::log_info("frame t = {:.2f} s: {} picture(s) in {:.2f} s", t,
-                       f.frames.planes.size() * f.frames.fields.size(), took);
-        ++next_frame;
-      }
+      // and at the listed events
+      while (next_frame < f.frames.times_s.size() && t + 0.5 * dt >= f.frames.times_s[next_frame])
+        capture(f.frames.times_s[next_frame++], rpose, ppose, "");
+      if (st.velocity_m_s.z() <= 0 && prev_vz > 0 && liftoff && !touchdown) fired.push_back("max_height");
+      prev_vz = st.velocity_m_s.z();
+      for (const std::string& name : fired)
+        if (std::find(f.frames.at_events.begin(), f.frames.at_events.end(), name) !=
+            f.frames.at_events.end()) {
+          capture(t, rpose, ppose, name);
+          break;  // one set of pictures per step, whatever fired in it
+        }
+      fired.clear();
 
       if (t + 1e-12 >= next_history) {
         next_history += f.history_interval_s;
+        trace.push_back({t, st.position_m.x() - x0, height, st.velocity_m_s.x(), st.velocity_m_s.z(),
+                         st.spin_rad_s[0] / kRpm});
         const auto& fl = rs.flap;
         // (value, decimals) in the order of kHistoryHeader
         const std::pair<double, int> row[] = {{t, 4},
@@ -500,6 +537,8 @@ json fly(const FlightScenario& f, const RunOutput& out) {
     sum["climb_rotor_rpm_rate_rpm_s"] = slope;
   }
   sum["events"] = events;
+  const json metrics = flight_metrics(trace, events, failure_time);  // kept: items() refers to it
+  for (const auto& [key, value] : metrics.items()) sum[key] = value;
   sum["wall_time_s"] = wall;
   sum["steps"] = s.step_count();
   sum["mlups"] = wall > 0 ? double(s.grid().n_cells) * double(s.step_count()) / wall * 1e-6 : 0.0;
@@ -514,10 +553,22 @@ json fly(const FlightScenario& f, const RunOutput& out) {
   sum["fuselage_loads"] = ac.fuselage_loads == FuselageLoads::Flow ? "flow" : "drag_area";
   sum["frames"] = frame_files;
   sum["frame_wall_time_max_s"] = frame_wall_max;
+  if (!iso_levels.empty()) sum["frame_iso_levels"] = iso_levels;
   if (next_frame < f.frames.times_s.size())
     core::log_info("{} frame time(s) from t = {} s on lie after the end of the flight: not drawn",
                    f.frames.times_s.size() - next_frame, f.frames.times_s[next_frame]);
   out.write_atomic("summary.json", sum.dump(2) + "\n");
+  if (f.frames.movie && next_frame > 1) {
+    auto movies =
+        write_movies(out.dir(), f.frames.fields, f.frames.planes, f.frames.times_s, f.frames.movie_fps);
+    for (const auto& m :
+         write_movies(out.dir(), f.frames.view_fields, {"3d"}, f.frames.times_s, f.frames.movie_fps))
+      movies.push_back(m);
+    if (!movies.empty()) {
+      sum["movies"] = movies;
+      out.write_atomic("summary.json", sum.dump(2) + "\n");
+    }
+  }
   if (f.plots) {  // the numbers are saved already: a picture that cannot be drawn only warns
     try {
       plot_history(out.dir() / "history.csv", out.dir() / "history.png",

@@ -11,9 +11,11 @@
 #include "render/colormap.hpp"
 #include "render/contours.hpp"
 #include "render/image.hpp"
+#include "render/isosurface.hpp"
 #include "render/plot.hpp"
 #include "render/slice_view.hpp"
 #include "render/ticks.hpp"
+#include "render/view3d.hpp"
 
 namespace gyro::render {
 namespace {
@@ -264,6 +266,75 @@ TEST_F(Headless, PlotLineGoesThroughItsPoints) {
   const Point2 off = L[0].to_pixel(3.73, 2.37);  // far below the line, off the grid lines
   EXPECT_EQ(channel_diff(img.at(int(off.x), int(off.y)), {255, 255, 255, 255}), 0);
   EXPECT_THROW(render_plot({}, st), std::exception);
+}
+
+ScalarField3D radius_field(int n, double dx) {
+  ScalarField3D f;
+  f.nx = f.ny = f.nz = n, f.dx = dx;
+  f.x0 = f.y0 = f.z0 = -0.5 * (n - 1) * dx;
+  f.values.resize(std::size_t(n) * n * n);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        f.values[(std::size_t(k) * n + j) * n + i] = float(
+            std::sqrt(std::pow(f.x0 + i * dx, 2) + std::pow(f.y0 + j * dx, 2) + std::pow(f.z0 + k * dx, 2)));
+  return f;
+}
+
+TEST(Isosurface, SphereOfTheRightRadiusAreaAndNormals) {
+  // f = r, level R = 1.3 on a 41³ grid of spacing 0.1: vertices lie on grid edges where linear
+  // interpolation of r errs by at most (edge length)²/(8R) = 3·0.01/10.4 ≈ 0.3 % of R (long diagonal
+  // edges); the triangles' area is within 2 % of 4πR² (an inscribed faceted surface); the normals point
+  // towards lower values, i.e. inwards, within 10° of the radius.
+  const double R = 1.3;
+  const Mesh m = isosurface(radius_field(41, 0.1), R);
+  ASSERT_GT(m.triangles(), 1000u);
+  double area = 0;
+  for (std::size_t t = 0; t < m.triangles(); ++t) {
+    const auto& a = m.positions[3 * t];
+    const auto& b = m.positions[3 * t + 1];
+    const auto& c = m.positions[3 * t + 2];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+                 w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    area += 0.5 * std::sqrt(std::pow(u[1] * w[2] - u[2] * w[1], 2) + std::pow(u[2] * w[0] - u[0] * w[2], 2) +
+                            std::pow(u[0] * w[1] - u[1] * w[0], 2));
+  }
+  EXPECT_NEAR(area / (4 * M_PI * R * R), 1.0, 0.02);
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    const auto& p = m.positions[v];
+    const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    ASSERT_NEAR(r, R, 0.003 * R);
+    const auto& n = m.normals[v];
+    EXPECT_LT((n[0] * p[0] + n[1] * p[1] + n[2] * p[2]) / r, -std::cos(10 * M_PI / 180));
+  }
+  ScalarField3D holes = radius_field(5, 1.0);
+  for (float& v : holes.values) v = NAN;
+  EXPECT_EQ(isosurface(holes, 1.0).triangles(), 0u);
+}
+
+TEST_F(Headless, ViewShowsTheSphereAtItsProjectedSize) {
+  // A sphere of radius R seen from distance D subtends asin(R/D); with a vertical field of view φ on
+  // H pixels its silhouette's half-width is (H/2)·tan(asin(R/D))/tan(φ/2) = 99.8 px here. Measured
+  // along the picture's middle row, within 2 px (the faceting is < 0.3 % of R).
+  const double R = 1.3;
+  const Mesh m = isosurface(radius_field(41, 0.1), R);
+  ViewStyle st;
+  st.width = 640, st.height = 480, st.distance_m = 10.0, st.fov_y_deg = 35.0, st.elevation_deg = 20.0;
+  const Image img = render_view({{m, {200, 60, 60, 255}}}, {}, st);
+  const int row = 240;
+  int left = -1, right = -1;
+  for (int x = 0; x < img.width; ++x)
+    if (channel_diff(img.at(x, row), st.background) > 30) {
+      if (left < 0) left = x;
+      right = x;
+    }
+  ASSERT_GE(left, 0);
+  const double expected = 240.0 * std::tan(std::asin(R / 10.0)) / std::tan(17.5 * M_PI / 180.0);
+  EXPECT_NEAR(0.5 * (right - left + 1), expected, 2.0);
+  EXPECT_NEAR(0.5 * (left + right + 1), 320.0, 2.0);  // centred
+  const Rgba centre = img.at(320, 240);
+  EXPECT_GT(centre.r, centre.g + 40);  // the sphere's colour, lit
+  EXPECT_EQ(img.at(5, 470), st.background);
 }
 
 }  // namespace

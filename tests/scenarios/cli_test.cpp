@@ -21,9 +21,11 @@ struct Result {
   int code;
   std::string err;
 };
-Result gyrosim(const std::string& args) {
+/// Runs gyrosim with `args`; `env` ("NAME=value ") goes in front of the command.
+Result gyrosim(const std::string& args, const std::string& env = "") {
   const fs::path log = fs::temp_directory_path() / ("gyrosim_cli_" + std::to_string(::getpid()) + ".log");
-  const std::string cmd = std::string(GYROSIM_EXE) + " " + args + " 2> " + log.string() + " > /dev/null";
+  const std::string cmd =
+      env + std::string(GYROSIM_EXE) + " " + args + " 2> " + log.string() + " > /dev/null";
   const int status = std::system(cmd.c_str());
   std::ifstream in(log);
   std::stringstream ss;
@@ -195,11 +197,12 @@ TEST(CliFlight, FramesAndPlotsAreWritten) {
   const fs::path out = fresh_dir("flight_frames");
   auto r = gyrosim(
       "run " + kData + "tiny_flight.toml --set stop.time_s=0.3 --set 'outputs.frames=[0.1, 0.25, 5]' " +
-      "--set 'outputs.frame_fields=[\"speed\", \"cp\"]' --set 'outputs.frame_size_px=[320, 200]' --out " +
-      out.string());
+      "--set 'outputs.frame_fields=[\"speed\", \"cp\"]' --set 'outputs.frame_size_px=[320, 200]' " +
+      "--set 'outputs.frame_views=[\"speed\", \"cp\"]' --set outputs.frame_iso_levels.speed=0.5 " +
+      "--set 'outputs.frame_ranges.cp=[-0.1, 0.1]' --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"frames/speed_xz_t0.10.png", "frames/cp_xz_t0.10.png", "frames/speed_xz_t0.25.png",
-                        "frames/cp_xz_t0.25.png"}) {
+                        "frames/cp_xz_t0.25.png", "frames/speed_3d_t0.10.png", "frames/cp_3d_t0.25.png"}) {
     ASSERT_TRUE(fs::exists(out / f)) << f;
     const gyro::render::Image img = gyro::render::read_png(out / f);
     EXPECT_EQ(img.width, 320);
@@ -210,8 +213,31 @@ TEST(CliFlight, FramesAndPlotsAreWritten) {
   EXPECT_TRUE(fs::exists(out / "history.png"));
   std::ifstream in(out / "summary.json");
   const auto s = nlohmann::json::parse(in);
-  EXPECT_EQ(s["frames"].size(), 4u);
+  EXPECT_EQ(s["frames"].size(), 8u);
+  EXPECT_EQ(s["frame_iso_levels"]["speed"][0].get<double>(), 0.5);  // as set
+  EXPECT_GT(s["frame_iso_levels"]["cp"][0].get<double>(), 0.0);     // automatic
   EXPECT_LT(s["frame_wall_time_max_s"].get<double>(), 5.0);  // sanity only; the 0.5 s budget is in BENCHMARKS
+
+  // asked for a movie without ffmpeg: the run completes, the frames stay, the log says what to install
+  r = gyrosim("run " + kData + "tiny_flight.toml --set stop.time_s=0.25 --set 'outputs.frames=[0.1, 0.2]' " +
+                  "--set outputs.movie=true --out " + out.string() + "_movie",
+              "GYRO_FFMPEG=/nonexistent/ffmpeg ");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("apt-get install ffmpeg"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out.string() + "_movie/frames/speed_xz_t0.20.png"));
+  fs::remove_all(out.string() + "_movie");
+
+  // a colour range must have min < max
+  r = gyrosim("run " + kData + "tiny_flight.toml --set 'outputs.frame_ranges.cp=[0.1, -0.1]' --out " +
+              out.string() + "_bad");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("outputs.frame_ranges.cp"), std::string::npos) << r.err;
+
+  // frames at events: only names the scenario has
+  r = gyrosim("run " + kData + "tiny_flight.toml --set 'outputs.frames_at_events=[\"liftof\"]' --out " +
+              out.string() + "_bad");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("\"liftoff\", \"touchdown\", \"max_height\""), std::string::npos) << r.err;
 
   r = gyrosim(
       "run " + kData +

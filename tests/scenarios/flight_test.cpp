@@ -154,3 +154,22 @@ TEST(Aircraft, FuselageFromAnStlFile) {
   const std::string e = config_error([&] { read_aircraft(t, kAircraft); });
   EXPECT_NE(e.find("fuselage.parts.file"), std::string::npos) << e;
 }
+
+// The shipped flight scenarios read completely (every key known, every range met), and the jump's
+// aircraft_set reaches the aircraft: its pre-rotator holds 480 rpm instead of the demo's 200.
+TEST(FlightScenarios, ShippedFilesReadAndAircraftSetApplies) {
+  for (const char* name : {"classic_takeoff", "vertical_takeoff", "engine_failure"}) {
+    const std::string file = std::string(GYRO_SOURCE_DIR) + "/scenarios/" + name + ".toml";
+    toml::table t = load_toml(file);
+    EXPECT_EQ(config_error([&] { (void)read_flight_scenario(t, file); }), "") << name;
+  }
+  const std::string jump = std::string(GYRO_SOURCE_DIR) + "/scenarios/vertical_takeoff.toml";
+  toml::table t = load_toml(jump);
+  const FlightScenario f = read_flight_scenario(t, jump);
+  EXPECT_NEAR(f.aircraft.rotor_speed.drive.limit_speed_rad_s * 60 / (2 * std::numbers::pi), 480.0, 1e-9);
+  EXPECT_EQ(f.frames.at_events, (std::vector<std::string>{"liftoff", "max_height"}));
+  toml::table bad = load_toml(jump);
+  apply_override(bad, "aircraft_set=[\"rotor.nothing.here.x\"]");
+  EXPECT_NE(config_error([&] { (void)read_flight_scenario(bad, jump); }).find("aircraft_set"),
+            std::string::npos);
+}

@@ -64,6 +64,22 @@ TEST(Overrides, DottedKeysAndTomlValues) {
   EXPECT_TRUE(t["params"]["dir"].is_array());
   EXPECT_THROW(apply_override(t, "novalue"), core::ConfigError);
   EXPECT_THROW(apply_override(t, "params.n.x=1"), core::ConfigError);
+  // an array of tables takes an index: [[events]] → events.1.at
+  toml::table e = toml::parse("[[events]]\nat = 1.0\n[[events]]\nat = 2.0\n");
+  apply_override(e, "events.1.at=7.5");
+  EXPECT_EQ(e["events"][1]["at"].value_or(0.0), 7.5);
+  EXPECT_EQ(e["events"][0]["at"].value_or(0.0), 1.0);
+  EXPECT_NE(error_of([&] { apply_override(e, "events.2.at=1"); }).find("events.<0…1>"), std::string::npos);
+  EXPECT_THROW(apply_override(e, "events.x.at=1"), core::ConfigError);
+}
+
+TEST(ParamReader, StringArrays) {
+  toml::table t = toml::parse("names = [\"a\", \"b\"]\nbad = [1]\n");
+  ParamReader r(t, "s.toml", "");
+  EXPECT_EQ(r.strings("names", {}), (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(r.strings("missing", {"z"}), (std::vector<std::string>{"z"}));
+  EXPECT_NE(error_of([&] { r.strings("bad", {}); }).find("array of strings"), std::string::npos);
+  EXPECT_NE(error_of([&] { r.choices("names", {}, {"a", "c"}); }).find("holds \"b\""), std::string::npos);
 }
 
 TEST(LoadToml, ParseErrorNamesFileAndLine) {
