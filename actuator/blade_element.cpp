@@ -150,6 +150,9 @@ DiscLoads BladeElementDisc::loads(const std::vector<Vec3>& air_velocity, double 
       out.aero_torque_n_m += weight * spin.dot(p.cross(f));
       out.profile_torque_n_m += weight * spin.dot(p.cross(q * sc.cd * w_hat));
       out.point_force_n[k] = -weight * f;
+      out.air_power_w -= weight * f.dot(air_velocity[k]);
+      out.profile_power_w += weight * q * sc.cd * u;  // f·v_rel: lift is normal to v_rel, drag along it
+      out.flap_power_w += weight * r * beta_rate * f.dot(ax.e_n);
       out.alpha_rad[k] = alpha;
       out.mach[k] = u / air.speed_of_sound_m_s;
       out.normal_force_n_m[k] = f.dot(ax.e_n);

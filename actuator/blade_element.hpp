@@ -71,6 +71,11 @@ struct DiscLoads {
   double profile_torque_n_m = 0.0;  // the part of it from section drag alone (≤ 0): the scale of the
                                     // torque balance in autorotation
   double power_w = 0.0;             // −Q_aero Ω: > 0 where the rotor takes power to turn
+  /// Where that power goes (power_w = air_power_w + profile_power_w + flap_power_w, exactly): the
+  /// work rate of the rotor's forces on the air at the air velocity given (its frame), the section
+  /// drag's dissipation D·W (W the speed of the air relative to the section), and the flapping
+  /// motion's share (the blade's normal force times its flapping velocity: 0 in a steady teeter).
+  double air_power_w = 0.0, profile_power_w = 0.0, flap_power_w = 0.0;
   /// One blade's aerodynamic moment about its flap hinge (on the shaft axis), flap-up positive:
   /// mean and first harmonics (1/π)∫M cos ψ dψ, (1/π)∫M sin ψ dψ.
   double flap_moment_mean_n_m = 0.0, flap_moment_cos_n_m = 0.0, flap_moment_sin_n_m = 0.0;

@@ -56,8 +56,9 @@ struct OpenFaces {
 
 /// Absorbing layer in front of the Outflow faces: it damps what leaves so that it does not reflect.
 struct Sponge {
-  int thickness = 0;      // cells from an Outflow face
+  int thickness = 0;      // cells from an Outflow face (and an Inflow face with `inflow`)
   float strength = 0.0f;  // relaxation towards feq(ρ∞, u∞) at the face, ramped quadratically to 0
+  bool inflow = false;    // also in front of Inflow faces
 };
 
 /// Sorted sparse force list: cell indices and force density (3 floats each), lattice units.
@@ -271,7 +272,10 @@ struct SpecialStep {
     int d = 1 << 30;
     const int dist[6] = {i, g.nx - 1 - i, j, g.ny - 1 - j, k, g.nz - 1 - k};
     for (int a = 0; a < 6; ++a)
-      if (open.kind[a] == int(FaceKind::Outflow) && dist[a] < d) d = dist[a];
+      if ((open.kind[a] == int(FaceKind::Outflow) ||
+           (sponge.inflow && open.kind[a] == int(FaceKind::Inflow))) &&
+          dist[a] < d)
+        d = dist[a];
     return d;
   }
 };

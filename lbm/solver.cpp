@@ -116,7 +116,7 @@ OpenFaces Solver<L, B>::open_faces() const {
 
 template <class L, class B>
 Sponge Solver<L, B>::sponge() const {
-  return Sponge{cfg_.sponge_cells, float(cfg_.sponge_strength)};
+  return Sponge{cfg_.sponge_cells, float(cfg_.sponge_strength), cfg_.sponge_inflow};
 }
 
 template <class L, class B>
@@ -205,7 +205,8 @@ void Solver<L, B>::commit_geometry() {
   bool absorbs[6];  // faces with a sponge in front: outflows and far fields not under the ground
   for (int f = 0; f < 6; ++f) {
     open[f] = cfg_.faces[f] != FaceKind::Periodic;
-    absorbs[f] = cfg_.faces[f] == FaceKind::Outflow || cfg_.faces[f] == FaceKind::FarField;
+    absorbs[f] = cfg_.faces[f] == FaceKind::Outflow || cfg_.faces[f] == FaceKind::FarField ||
+                 (cfg_.sponge_inflow && cfg_.faces[f] == FaceKind::Inflow);
   }
   if (ground_layers_ > 0) absorbs[4] = false;
 

@@ -29,6 +29,7 @@ struct SolverConfig {
   std::array<double, 3> u_inf{0, 0, 0};
   int sponge_cells = 0;          // sponge layer thickness in front of Outflow faces (0 = none)
   double sponge_strength = 0.1;  // relaxation rate towards the far field at the face
+  bool sponge_inflow = false;    // the sponge also in front of Inflow faces (FarField ones included)
   int watchdog_every = 100;      // steps between health checks (0 = never)
   double watchdog_rho_min = 0.7, watchdog_rho_max = 1.3;
 };

@@ -93,6 +93,34 @@ json flight_metrics(const std::vector<FlightSample>& s, const json& events,
     jump["time_to_steady_climb_s"] = long_enough ? json(*steady - t_up) : json(nullptr);
     out["jump"] = jump;
   }
+  {
+    // the rotor's energy account: from the last clutch release before the apex (or the end)
+    std::size_t to = s.size() - 1;
+    if (out.contains("jump") && out["jump"]["apex_time_s"].is_number())
+      to = std::min(index_at(s, out["jump"]["apex_time_s"].get<double>()), s.size() - 1);
+    std::size_t from = 0;
+    for (std::size_t i = to + 1; i-- > 0;)
+      if (s[i].clutch) {
+        from = std::min(i + 1, to);
+        break;
+      }
+    const RotorEnergy &a = s[from].energy, &b = s[to].energy;
+    json e;
+    e["from_s"] = s[from].t;
+    e["to_s"] = s[to].t;
+    const double drop = a.kinetic - b.kinetic;
+    e["kinetic_energy_drop_j"] = drop;
+    e["drive_work_j"] = b.drive - a.drive;
+    e["aero_work_j"] = b.aero - a.aero;
+    e["thrust_work_j"] = b.thrust - a.thrust;
+    e["air_energy_j"] = b.air - a.air;
+    e["profile_loss_j"] = b.profile - a.profile;
+    e["flap_work_j"] = b.flap - a.flap;
+    e["friction_loss_j"] = b.friction - a.friction;
+    const double residual = drop + (b.drive - a.drive) - (b.aero - a.aero) - (b.friction - a.friction);
+    e["balance_error"] = std::abs(drop) > 0 ? json(std::abs(residual) / std::abs(drop)) : json(nullptr);
+    out["rotor_energy"] = e;
+  }
   if (failure_time_s) {
     const double tf = *failure_time_s;
     const std::size_t i0 = std::min(index_at(s, tf), s.size() - 1);

@@ -73,6 +73,40 @@ void plot_history(const std::filesystem::path& csv, const std::filesystem::path&
   render::write_png(png, render::render_plot(panels, st));
 }
 
+std::vector<SweepFigure> sweep_figures(const std::vector<nlohmann::json>& results) {
+  bool failure = false;
+  for (const auto& r : results) failure = failure || (r.is_object() && r.contains("engine_failure"));
+  std::vector<SweepFigure> f = {{"ground_run_m", "ground run (m)", !failure},
+                                {"liftoff_speed_m_s", "lift-off speed (m/s)", !failure},
+                                {"liftoff_time_s", "lift-off time (s)", !failure},
+                                {"liftoff_rotor_rpm", "rotor speed at lift-off (rpm)", !failure},
+                                {"max_height_m", "maximum height (m)", false},
+                                {"climb_rotor_rpm", "rotor speed in the climb (rpm)", false}};
+  if (failure) {
+    const SweepFigure more[] = {
+        {"engine_failure.touchdown_vertical_speed_m_s", "touchdown vertical speed (m/s)", true},
+        {"engine_failure.touchdown_ground_speed_m_s", "touchdown ground speed (m/s)", true},
+        {"engine_failure.distance_after_failure_m", "distance after the failure (m)", true},
+        {"engine_failure.steady_glide.glide_ratio", "steady glide ratio", true},
+        {"engine_failure.max_height_after_m", "maximum height after the failure (m)", false}};
+    f.insert(f.end(), std::begin(more), std::end(more));
+  }
+  return f;
+}
+
+const nlohmann::json* sweep_figure(const nlohmann::json& summary, const std::string& dotted) {
+  const nlohmann::json* j = &summary;
+  std::size_t from = 0;
+  while (true) {
+    const std::size_t dot = dotted.find('.', from);
+    const std::string key = dotted.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
+    if (!j->is_object() || !j->contains(key) || (*j)[key].is_null()) return nullptr;
+    j = &(*j)[key];
+    if (dot == std::string::npos) return j;
+    from = dot + 1;
+  }
+}
+
 void plot_sweep(const std::vector<std::string>& keys, const std::vector<std::vector<double>>& combos,
                 const std::vector<nlohmann::json>& results, const std::filesystem::path& png,
                 const std::string& title) {
@@ -81,25 +115,20 @@ void plot_sweep(const std::vector<std::string>& keys, const std::vector<std::vec
   std::map<std::vector<double>, std::vector<std::size_t>> groups;
   for (std::size_t c = 0; c < combos.size() && c < results.size(); ++c)
     groups[std::vector<double>(combos[c].begin() + 1, combos[c].end())].push_back(c);
-  const std::pair<const char*, const char*> quantities[] = {
-      {"ground_run_m", "ground run (m)"},
-      {"liftoff_speed_m_s", "lift-off speed (m/s)"},
-      {"liftoff_time_s", "lift-off time (s)"},
-      {"liftoff_rotor_rpm", "rotor speed at lift-off (rpm)"}};
   std::vector<render::Panel> panels;
-  for (const auto& [key, label] : quantities) {
+  for (const SweepFigure& fig : sweep_figures(results)) {
+    if (!fig.plotted) continue;
     render::Panel p;
-    p.y_label = label;
+    p.y_label = fig.label;
     for (const auto& [rest, cases] : groups) {
       render::Series s;
       for (std::size_t k = 1; k < keys.size(); ++k)
         s.name += core::fmt("{}{} = {}", s.name.empty() ? "" : ", ", keys[k], rest[k - 1]);
       s.markers = true;
       for (std::size_t c : cases) {
-        const auto& r = results[c];
-        const bool ok = r.is_object() && r.contains(key) && r[key].is_number();
+        const nlohmann::json* v = sweep_figure(results[c], fig.path);
         s.x.push_back(combos[c][0]);
-        s.y.push_back(ok ? r[key].get<double>() : NAN);
+        s.y.push_back(v && v->is_number() ? v->get<double>() : NAN);
       }
       p.series.push_back(std::move(s));
     }

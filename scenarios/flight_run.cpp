@@ -80,11 +80,12 @@ std::string number_text(double v) {
   std::string s = core::fmt("{:.6g}", v);
   return s;
 }
-std::string cell(const json& j, const char* key) {
-  if (!j.contains(key) || j[key].is_null()) return "";
-  if (j[key].is_number()) return core::fmt("{:.6g}", j[key].get<double>());
-  if (j[key].is_string()) return j[key].get<std::string>();
-  return j[key].dump();
+std::string cell(const json& j, const std::string& path) {
+  const json* v = sweep_figure(j, path);
+  if (!v) return "";
+  if (v->is_number()) return core::fmt("{:.6g}", v->get<double>());
+  if (v->is_string()) return v->get<std::string>();
+  return v->dump();
 }
 }  // namespace
 
@@ -114,15 +115,6 @@ int run_sweep(const toml::table& scenario, const std::string& file, const std::v
     (void)read_flight_scenario(t, file);
   }
   const RunOutput out(dir, false, "");  // sweep.csv is rewritten after each case; finished cases stay
-  const char* columns[] = {"status",
-                           "ground_run_m",
-                           "liftoff_time_s",
-                           "liftoff_speed_m_s",
-                           "liftoff_rotor_rpm",
-                           "max_height_m",
-                           "climb_rotor_rpm",
-                           "wall_time_s",
-                           "mlups"};
   std::vector<json> results(combos.size());
   int failed = 0;
   for (std::size_t c = 0; c < combos.size(); ++c) {
@@ -148,14 +140,20 @@ int run_sweep(const toml::table& scenario, const std::string& file, const std::v
       }
     }
     if (results[c].value("status", "") != "completed") ++failed;
+    // the table so far: status, the figures of sweep_figures (nested ones by dotted name), wall time
+    std::vector<std::string> columns = {"status"};
+    for (const SweepFigure& fig :
+         sweep_figures(std::vector<json>(results.begin(), results.begin() + std::ptrdiff_t(c) + 1)))
+      columns.emplace_back(fig.path);
+    columns.insert(columns.end(), {"wall_time_s", "mlups"});
     std::ostringstream csv;
     for (const auto& a : axes) csv << a.key << ",";
-    for (std::size_t k = 0; k < std::size(columns); ++k)
-      csv << columns[k] << (k + 1 < std::size(columns) ? "," : "\n");
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      csv << columns[k] << (k + 1 < columns.size() ? "," : "\n");
     for (std::size_t r = 0; r <= c; ++r) {
       for (double v : combos[r]) csv << number_text(v) << ",";
-      for (std::size_t k = 0; k < std::size(columns); ++k)
-        csv << cell(results[r], columns[k]) << (k + 1 < std::size(columns) ? "," : "\n");
+      for (std::size_t k = 0; k < columns.size(); ++k)
+        csv << cell(results[r], columns[k]) << (k + 1 < columns.size() ? "," : "\n");
     }
     out.write_atomic("sweep.csv", csv.str());
     try {  // the picture follows the table after every case; a failure to draw only warns

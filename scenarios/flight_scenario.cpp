@@ -28,6 +28,7 @@ void read_domain(ParamReader& d, DomainSpec& s) {
   s.u_lattice_limit = d.number("u_lattice_limit", s.u_lattice_limit, 0.01, 0.3);
   s.tau = d.number("tau", s.tau, 0.5001, 2.0);
   s.sponge_cells = d.integer("sponge_cells", s.sponge_cells, 0, 64);
+  s.sponge_inflow = d.boolean("sponge_inflow", s.sponge_inflow);
   s.ease_in_s = d.number("ease_in_s", s.ease_in_s, 0.0, 100);
   d.finish();
 }
@@ -53,14 +54,15 @@ void read_controls(ParamReader& c, Controls& k) {
 
 Event read_event(ParamReader& e) {
   Event ev;
-  const std::string when =
-      e.choice("when", "time_s", {"time_s", "height_m", "airspeed_m_s", "liftoff", "touchdown"});
-  ev.when = when == "time_s"         ? Event::When::Time
-            : when == "height_m"     ? Event::When::Height
-            : when == "airspeed_m_s" ? Event::When::Airspeed
-            : when == "liftoff"      ? Event::When::Liftoff
-                                     : Event::When::Touchdown;
-  if (ev.when == Event::When::Time || ev.when == Event::When::Height || ev.when == Event::When::Airspeed)
+  const std::string when = e.choice(
+      "when", "time_s", {"time_s", "height_m", "below_height_m", "airspeed_m_s", "liftoff", "touchdown"});
+  ev.when = when == "time_s"           ? Event::When::Time
+            : when == "height_m"       ? Event::When::Height
+            : when == "below_height_m" ? Event::When::BelowHeight
+            : when == "airspeed_m_s"   ? Event::When::Airspeed
+            : when == "liftoff"        ? Event::When::Liftoff
+                                       : Event::When::Touchdown;
+  if (ev.when != Event::When::Liftoff && ev.when != Event::When::Touchdown)
     ev.at = e.number("at", 0.0, -1e6, 1e6);
   ev.delay_s = e.number("delay_s", 0.0, 0.0, 1e6);
   ev.name = e.text("name", when);

@@ -28,7 +28,8 @@ struct DomainSpec {
   double u_lattice_limit = 0.1;
   double tau = 0.51;  // floor of the relaxation time (LES adds its eddy viscosity on top)
   int sponge_cells = 0;
-  double ease_in_s = 0.2;  // the disc forcing rises linearly over this time from the start
+  bool sponge_inflow = false;  // the sponge in front of the inflow faces too, not only the outflow ones
+  double ease_in_s = 0.2;      // the disc forcing rises linearly over this time from the start
 };
 
 struct InitialState {
@@ -63,7 +64,9 @@ struct ControlTarget {
 
 /// "When <condition> (and `delay_s` later): do <actions>".
 struct Event {
-  enum class When { Time, Height, Airspeed, Liftoff, Touchdown } when = When::Time;
+  /// Height: the height reaches `at` or more; BelowHeight: it falls to `at` or less after having been
+  /// above it (on the way down: a flare).
+  enum class When { Time, Height, BelowHeight, Airspeed, Liftoff, Touchdown } when = When::Time;
   double at = 0.0;  // threshold (s, m, m/s); unused for liftoff/touchdown
   double delay_s = 0.0;
   std::string name;

@@ -51,7 +51,7 @@ constexpr std::size_t count_columns(const char* h) {
 constexpr std::size_t kHistoryColumns = count_columns(kHistoryHeader);
 
 struct EventState {
-  bool armed = true;
+  bool armed = false;  // BelowHeight: the height has been above the threshold
   std::optional<double> due_s;
   bool done = false;
 };
@@ -103,7 +103,12 @@ json fly(const FlightScenario& f, const RunOutput& out) {
   const double hub_height_cells = (st.position_m.z() + hub_w.z()) / dx;
   const int nx = int(std::lround((d.ahead_r + d.behind_r) * cpr));
   const int ny = int(std::lround(2 * d.side_r * cpr)) | 1;  // odd: the hub on a cell centre
-  const double hub_k = std::max(d.below_r * cpr, hub_height_cells + d.ground_cells - 0.5);
+  // On the gear the lattice reaches down to the runway (and ground_cells into it). Started in the air
+  // with the runway farther down than below_r, it reaches below_r under the hub only: the z− face is
+  // far field and the runway comes into the lattice when the aircraft descends to it.
+  const double ground_k = hub_height_cells + d.ground_cells - 0.5;
+  const bool runway_below = f.initial.height_m && ground_k > d.below_r * cpr;
+  const double hub_k = runway_below ? d.below_r * cpr : std::max(d.below_r * cpr, ground_k);
   const int nz = int(std::ceil(hub_k + d.above_r * cpr)) + 1;
   const Vec3 hub_lat(std::round(d.behind_r * cpr), 0.5 * (ny - 1), hub_k);
   const Vec3 cg_lat = hub_lat - hub_w / dx;
@@ -116,6 +121,7 @@ json fly(const FlightScenario& f, const RunOutput& out) {
   cfg.smagorinsky_c = d.smagorinsky_c;
   cfg.faces.fill(lbm::FaceKind::FarField);
   cfg.sponge_cells = d.sponge_cells;
+  cfg.sponge_inflow = d.sponge_inflow;
   auto to_lat = [&](const Vec3& v) {
     return std::array<double, 3>{units.to_lattice_velocity(v.x()), units.to_lattice_velocity(v.y()),
                                  units.to_lattice_velocity(v.z())};
@@ -133,9 +139,11 @@ json fly(const FlightScenario& f, const RunOutput& out) {
                     }),
                     kFuselageMaterial);
   auto ground_z = [&](const dynamics::BodyState& b) { return cg_lat.z() - b.position_m.z() / dx; };
-  auto ground_velocity = [&](const dynamics::BodyState& b) {
-    return to_lat(Vec3(-b.velocity_m_s.x(), -b.velocity_m_s.y(), 0.0));
-  };
+  // The runway moves at −V_cg in the lattice, its normal (vertical) part included: without it the wall
+  // would hold the air still in z while its position moves, and a runway coming into the lattice under
+  // a descending aircraft would stop the air rising with it at once (a pressure pulse of ρ c_s v_z that
+  // took the rotor's thrust from 4.3 kN to 17 N in one output interval of an engine-off glide at 7 m/s).
+  auto ground_velocity = [&](const dynamics::BodyState& b) { return to_lat(Vec3(-b.velocity_m_s)); };
   s.set_ground(ground_z(st), ground_velocity(st));
   s.commit_geometry();
   s.initialize_uniform(1.0, cfg.u_inf);
@@ -225,6 +233,7 @@ json fly(const FlightScenario& f, const RunOutput& out) {
   double prev_vz = 0.0;
   std::optional<double> failure_time;
   std::vector<FlightSample> trace;
+  RotorEnergy energy;  // the rotor's energy account, cumulative (J)
 
   try {
     for (long n = 0;; ++n) {
@@ -299,7 +308,21 @@ json fly(const FlightScenario& f, const RunOutput& out) {
         l.spin_acceleration_rad_s2 = {ac.rotor_speed.acceleration(x.spin_rad_s[0], q_aero, clutch)};
         return l;
       };
+      // the rotor's energy account over the step (the aerodynamic loads at its start, as the integrator
+      // holds them; drive and friction at the step's mean rotor speed)
+      const double omega_now = st.spin_rad_s[0];
       const dynamics::BodyState next = body.step(st, t, dt, loads);
+      {
+        const double w = 0.5 * (omega_now + next.spin_rad_s[0]);
+        const double v_dot_f = rs.force_world_n.dot(st.velocity_m_s);
+        energy.drive += ac.rotor_speed.drive_torque(omega_now, clutch) * w * dt;
+        energy.aero += rs.loads.power_w * dt;  // −Q Ω at the step's start, as its split below
+        energy.thrust += v_dot_f * dt;
+        energy.air += (rs.loads.air_power_w - v_dot_f) * dt;
+        energy.profile += rs.loads.profile_power_w * dt;
+        energy.flap += rs.loads.flap_power_w * dt;
+        energy.friction += (w > 0 ? ac.rotor_speed.friction_torque_n_m : 0.0) * w * dt;
+      }
       drive.advance(dt, ps.loads.aero_torque_n_m, ps.loads.thrust_n, pc);
       accel = (next.velocity_m_s - st.velocity_m_s) / dt;
       st = next;
@@ -350,6 +373,10 @@ json fly(const FlightScenario& f, const RunOutput& out) {
               break;
             case Event::When::Height:
               met = height >= ev.at;
+              break;
+            case Event::When::BelowHeight:
+              met = es.armed && height <= ev.at;
+              es.armed = es.armed || height > ev.at;
               break;
             case Event::When::Airspeed:
               met = airspeed >= ev.at;
@@ -421,8 +448,9 @@ json fly(const FlightScenario& f, const RunOutput& out) {
 
       if (t + 1e-12 >= next_history) {
         next_history += f.history_interval_s;
+        energy.kinetic = 0.5 * ac.rotor_speed.inertia_kg_m2 * st.spin_rad_s[0] * st.spin_rad_s[0];
         trace.push_back({t, st.position_m.x() - x0, height, st.velocity_m_s.x(), st.velocity_m_s.z(),
-                         st.spin_rad_s[0] / kRpm});
+                         st.spin_rad_s[0] / kRpm, clutch, energy});
         const auto& fl = rs.flap;
         // (value, decimals) in the order of kHistoryHeader
         const std::pair<double, int> row[] = {{t, 4},

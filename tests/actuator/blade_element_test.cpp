@@ -73,8 +73,41 @@ TEST(BladeElementHover, ThrustAndTorqueMatchClosedForm) {
       for (const auto& f : l.point_force_n) on_air += f;
       EXPECT_LT((on_air + l.force_n).norm(), 1e-9 * l.thrust_n);
       EXPECT_NEAR(l.power_w, -l.aero_torque_n_m * omega, 1e-9 * std::abs(l.power_w));
+      // Where the power goes, against the same closed form: the induced part λ C_T (the rotor's
+      // force on air moving at the uniform inflow: exact) and the profile part σ δ0 / 8 (U ≈ u_T;
+      // 2 % as for C_Q); no flapping, no flap work.
+      const double p_scale = rho * std::numbers::pi * 4.2 * 4.2 * tip * tip * tip;
+      EXPECT_NEAR(l.air_power_w, lambda * tip * l.thrust_n, 1e-9 * l.thrust_n * tip);
+      EXPECT_NEAR(l.profile_power_w / p_scale / (sigma * delta0 / 8), 1.0, 0.02);
+      EXPECT_EQ(l.flap_power_w, 0.0);
     }
   }
+}
+
+// The power split is exact in any flow: −Q Ω = (force on the air)·(air velocity) + drag·(relative
+// speed) + (normal force)·(flapping velocity), because lift is normal to the relative velocity. A
+// teetering disc in forward flight with a non-uniform inflow, twist, tip loss and all three flap
+// angles set: the three parts add up to the shaft power to rounding (1e-9), and each is of a size
+// that makes the check matter (none negligible against the sum).
+TEST(BladeElementPower, SplitAddsUpToTheShaftPower) {
+  RotorGeometry g = rotor(0.012, -0.1);
+  g.tip_loss = true;
+  const BladeElementDisc disc(g, {24, 36});
+  std::vector<Vec3> v(std::size_t(disc.point_count()));
+  for (int j = 0; j < 36; ++j)
+    for (int i = 0; i < 24; ++i)
+      v[std::size_t(disc.index(i, j))] =
+          Vec3(-25.0, 0.5 * std::sin(0.3 * j), -2.0 - 0.1 * i + std::cos(0.2 * j));
+  FlapState flap;
+  flap.coning_rad = 0.02, flap.a1_rad = 0.04, flap.b1_rad = -0.03;
+  const double omega = 40.0;
+  const DiscLoads l = disc.loads(v, omega, {0.05, 0.01, -0.02}, flap, AirProperties{});
+  const double sum = l.air_power_w + l.profile_power_w + l.flap_power_w;
+  EXPECT_NEAR(sum, l.power_w,
+              1e-9 * (std::abs(l.air_power_w) + l.profile_power_w + std::abs(l.flap_power_w)));
+  EXPECT_GT(l.profile_power_w, 0.0);  // drag always dissipates
+  EXPECT_GT(std::abs(l.air_power_w), 0.05 * l.profile_power_w);
+  EXPECT_GT(std::abs(l.flap_power_w), 1e-6 * l.profile_power_w);
 }
 
 // Teetering rotor in forward flight, uniform inflow, linear lift, no drag: the teeter angles found

@@ -1,6 +1,10 @@
 // tests/lbm/boundary_test.cpp ↔ lbm/kernels.hpp (bounce-back, open faces, sponge)
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include "lbm/solver.hpp"
 #include "test_support.hpp"
 
@@ -97,4 +101,44 @@ TEST(OpenFaces, PressurePulseLeavesTheDomain) {
   const double excess = s.total_mass() - double(s.grid().n_cells);
   EXPECT_GT(excess0, 1.0);
   EXPECT_LT(std::abs(excess), 0.02 * excess0);
+}
+
+// The sponge in front of an inflow face (sponge_inflow): a checkerboard disturbance of the stream
+// next to the inflow face at τ = 0.51 (hardly damped by viscosity) is relaxed away there: within 3
+// cells of the face the sponge's rate is at least 0.1 (3/6)² = 0.025 per step, so in 60 steps it
+// takes off at least a further factor e^-1.5 = 0.22 of what is left without it (bound: half); and a
+// uniform stream passes through the sponge unchanged, since its target is the inflow state itself.
+TEST(OpenFaces, InflowSpongeDampsDisturbancesAndKeepsTheStream) {
+  const auto run = [](bool inflow_sponge, bool disturb) {
+    SolverConfig c;
+    c.extent = {24, 8, 8};
+    c.tau = 0.51;
+    c.faces = {FaceKind::Inflow,      FaceKind::Outflow,     FaceKind::Equilibrium,
+               FaceKind::Equilibrium, FaceKind::Equilibrium, FaceKind::Equilibrium};
+    c.u_inf = {0.05, 0.0, 0.0};
+    c.sponge_cells = 6;
+    c.sponge_inflow = inflow_sponge;
+    Solver<D3Q19> s(c);
+    s.initialize([disturb](int i, int j, int k, double& rho, std::array<double, 3>& u) {
+      rho = 1.0;
+      const double sign = ((i + j + k) % 2 == 0) ? 1.0 : -1.0;
+      u = {0.05, disturb && i < 8 ? 0.01 * sign : 0.0, 0.0};
+    });
+    s.run(60);
+    double worst = 0.0;  // largest disturbance left in the 3 layers behind the inflow face
+    const auto field = s.macroscopic_field();
+    for (int k = 1; k < 7; ++k)
+      for (int j = 1; j < 7; ++j)
+        for (int i = 1; i <= 3; ++i) {
+          const auto& m = field[std::size_t(s.grid().linear(i, j, k))];
+          worst = std::max(
+              {worst, std::abs(double(m.ux) - 0.05), std::abs(double(m.uy)), std::abs(double(m.uz))});
+        }
+    return worst;
+  };
+  const double without = run(false, true), with = run(true, true);
+  std::printf("[inflow sponge] disturbance left: %.3e with, %.3e without\n", with, without);
+  EXPECT_GT(without, 1e-3);  // the disturbance is still there without the sponge
+  EXPECT_LT(with, without / 2.0) << "with " << with << ", without " << without;
+  EXPECT_LT(run(true, false), 1e-5);  // the undisturbed stream stays uniform
 }

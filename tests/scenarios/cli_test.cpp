@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -37,6 +38,24 @@ fs::path fresh_dir(const std::string& name) {
   fs::remove_all(d);
   return d;
 }
+
+/// Removes this process's gyrosim_cli_<pid>* logs and run folders after the tests, unless one failed
+/// (then they are kept to look at).
+class RemoveRunFolders : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (!::testing::UnitTest::GetInstance()->Passed()) return;
+    const std::string prefix = "gyrosim_cli_" + std::to_string(::getpid());
+    std::vector<fs::path> mine;
+    for (const auto& e : fs::directory_iterator(fs::temp_directory_path())) {
+      const std::string name = e.path().filename().string();
+      if (name == prefix + ".log" || name.rfind(prefix + "_", 0) == 0) mine.push_back(e.path());
+    }
+    for (const auto& p : mine) fs::remove_all(p);
+  }
+};
+[[maybe_unused]] const auto* const kRemoveRunFolders =
+    ::testing::AddGlobalTestEnvironment(new RemoveRunFolders);
 }  // namespace
 
 TEST(Cli, RunWritesResultAndResolvedScenario) {
@@ -302,5 +321,93 @@ TEST(CliFlight, EventsRetargetControlsAndStopTheEngine) {
     }
   }
   EXPECT_GT(checked, 3u);
+  fs::remove_all(out);
+}
+
+// Issue 7, touchdown detection: the aircraft dropped from the air (wheels about 1.8 m up, a slowly
+// turning rotor) — the touchdown event's time and vertical speed agree with the history to within one
+// output interval, and a below-height event fires on the way down when the history crosses its height.
+TEST(CliFlight, TouchdownAndBelowHeightEventsMatchTheHistory) {
+  const fs::path out = fresh_dir("drop");
+  const auto r = gyrosim("run " + kData +
+                         "tiny_flight.toml --set initial.height_m=3.0 --set stop.after_touchdown_s=0.1 "
+                         "--set 'events=[{when=\"below_height_m\", at=1.0, rotor_pitch_deg=4.0, "
+                         "name=\"flare\"}]' --out " +
+                         out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto h = read_history(out / "history.csv");
+  const auto& t = h["t_s"];
+  const auto& height = h["height_m"];
+  const auto& vz = h["vz_m_s"];
+  ASSERT_GT(t.size(), 5u);
+  ASSERT_GT(height.front(), 1.2);  // starts above the flare height (so the event is armed)
+  const double dt_out = t[1] - t[0];
+  std::ifstream in(out / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  std::optional<double> t_td, vz_td, t_flare;
+  for (const auto& e : s["events"]) {
+    if (e["event"] == "touchdown" && !t_td) t_td = e["time_s"], vz_td = e["vertical_speed_m_s"];
+    if (e["event"] == "flare") t_flare = e["time_s"];
+  }
+  ASSERT_TRUE(t_td && t_flare) << s["events"].dump();
+  // the first rows at or below the thresholds
+  const auto first_row = [&](double level) {
+    std::size_t k = 0;
+    while (k < t.size() && height[k] > level) ++k;
+    return k;
+  };
+  const std::size_t k_td = first_row(0.0), k_fl = first_row(1.0);
+  ASSERT_LT(k_td, t.size());
+  ASSERT_GT(k_fl, 0u);
+  // the event lies in the interval the history shows the crossing in (its end row included)
+  EXPECT_GT(*t_td, t[k_td - 1] - 1e-9);
+  EXPECT_LE(*t_td, t[k_td] + 1e-9);
+  EXPECT_GT(*t_flare, t[k_fl - 1] - 1e-9);
+  EXPECT_LE(*t_flare, t[k_fl] + 1e-9);
+  // falling, so the vertical speed at touchdown is between the history's at the row before and the
+  // free-fall speed one interval later (|Δv| ≤ g Δt_out while airborne)
+  EXPECT_LT(*vz_td, -1.0);  // a real fall of about 1.8 m: some 5 m/s
+  EXPECT_LE(*vz_td, vz[k_td - 1] + 1e-9);
+  EXPECT_GE(*vz_td, vz[k_td - 1] - 9.81 * dt_out - 1e-9);
+  // the flare's new rotor pitch is in the history after it
+  EXPECT_NEAR(h["phi_r_deg"].back(), 4.0, 1e-9);
+  fs::remove_all(out);
+}
+
+// Issue 7, the rotor's energy account in a jump: the rotor spun to 400 rpm, the clutch out at 0.1 s
+// and the collective raised to 8° with the shaft upright, so the stored energy lifts the aircraft.
+// From the release to the apex the kinetic energy the rotor loses equals the work its aerodynamic
+// torque and the bearing friction take out (the spin integration against the recorded torque: 5 %,
+// the issue's bound; it agrees far closer), and that aerodynamic work is the sum of the thrust's work
+// on the aircraft, the energy given to the air, the section-drag loss and the flap work (the
+// blade-element split, exact per step: 1e-6 of the total for the accumulated rounding).
+TEST(CliFlight, JumpRotorEnergyBalances) {
+  const fs::path out = fresh_dir("jump");
+  const auto r =
+      gyrosim("run " + kData +
+              "tiny_flight.toml --set initial.rotor_rpm=400 --set controls.clutch_release_s=0.1 "
+              "--set controls.brake_release_s=0.1 --set 'controls.rotor_pitch={value_deg=0.0}' "
+              "--set 'controls.rotor_collective={points_deg=[[0.0, 0.0], [0.1, 0.0], [0.3, 8.0]]}' "
+              "--out " +
+              out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(out / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  ASSERT_TRUE(s.contains("rotor_energy")) << s.dump(2);
+  const auto& e = s["rotor_energy"];
+  ASSERT_TRUE(s.contains("jump")) << "the tiny jump did not lift off: " << s.dump(2);
+  // the first history row after the release (rows every 0.02 s, on step times)
+  EXPECT_GE(e["from_s"].get<double>(), 0.1);
+  EXPECT_LT(e["from_s"].get<double>(), 0.1 + 2 * 0.02);
+  const double drop = e["kinetic_energy_drop_j"], aero = e["aero_work_j"], friction = e["friction_loss_j"];
+  EXPECT_GT(drop, 10e3) << e.dump(2);  // the stored energy was used (the test would be empty otherwise)
+  EXPECT_EQ(e["drive_work_j"].get<double>(), 0.0);
+  EXPECT_LT(e["balance_error"].get<double>(), 0.05) << e.dump(2);
+  EXPECT_NEAR(drop, aero + friction, 0.05 * drop);
+  const double split = e["thrust_work_j"].get<double>() + e["air_energy_j"].get<double>() +
+                       e["profile_loss_j"].get<double>() + e["flap_work_j"].get<double>();
+  EXPECT_NEAR(split, aero, 1e-6 * (std::abs(aero) + 1.0)) << e.dump(2);
+  EXPECT_GT(e["thrust_work_j"].get<double>(), 0.0);  // it rose: the thrust did work on the aircraft
+  EXPECT_GT(e["profile_loss_j"].get<double>(), 0.0);
   fs::remove_all(out);
 }

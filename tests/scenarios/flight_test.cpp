@@ -158,7 +158,7 @@ TEST(Aircraft, FuselageFromAnStlFile) {
 // The shipped flight scenarios read completely (every key known, every range met), and the jump's
 // aircraft_set reaches the aircraft: its pre-rotator holds 480 rpm instead of the demo's 200.
 TEST(FlightScenarios, ShippedFilesReadAndAircraftSetApplies) {
-  for (const char* name : {"classic_takeoff", "vertical_takeoff", "engine_failure"}) {
+  for (const char* name : {"classic_takeoff", "vertical_takeoff", "engine_failure", "glide"}) {
     const std::string file = std::string(GYRO_SOURCE_DIR) + "/scenarios/" + name + ".toml";
     toml::table t = load_toml(file);
     EXPECT_EQ(config_error([&] { (void)read_flight_scenario(t, file); }), "") << name;

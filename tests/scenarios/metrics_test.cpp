@@ -1,10 +1,13 @@
 // tests/scenarios/metrics_test.cpp ↔ scenarios/flight_metrics.hpp: the jump and glide figures read off
-// synthetic flights whose apex, sink, climb and glide are known by construction.
+// synthetic flights whose apex, sink, climb and glide are known by construction; the sweep table's
+// figures (scenarios/flight_plots.hpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "scenarios/flight_metrics.hpp"
+#include "scenarios/flight_plots.hpp"
 
 using namespace gyro::scenarios;
 using nlohmann::json;
@@ -24,7 +27,7 @@ std::vector<FlightSample> jump_trace() {
     } else if (t > 3) {
       h = 1.5 + (t - 3), vz = 1.0;
     }
-    s.push_back({t, 10 * t, h, 10.0, vz, 420 - 5 * t});
+    s.push_back({t, 10 * t, h, 10.0, vz, 420 - 5 * t, false, {}});
   }
   return s;
 }
@@ -61,7 +64,7 @@ TEST(FlightMetrics, GlideAfterAnEngineFailure) {
       h = 15 - 6 * (t - 2), vz = -6;
     }
     const double vx = t < 2 ? 22 - t : 20;
-    s.push_back({t, 100 + 20 * t, h, vx, t > 2 ? -6.0 : vz, 380});
+    s.push_back({t, 100 + 20 * t, h, vx, t > 2 ? -6.0 : vz, 380, false, {}});
   }
   const json events = json::array({{{"event", "liftoff"}, {"time_s", -5.0}, {"distance_m", 0.0}},
                                    {{"event", "engine_failure"}, {"time_s", 0.0}},
@@ -85,10 +88,66 @@ TEST(FlightMetrics, GlideAfterAnEngineFailure) {
   later[2]["time_s"] = 6.5;
   for (int k = 101; k <= 140; ++k) {
     const double t = k / 20.0;  // exact at whole and half seconds
-    s.push_back({t, 100 + 20 * t, 15 - 6 * (t - 2), 20.0, -6.0, 380});
+    s.push_back({t, 100 + 20 * t, 15 - 6 * (t - 2), 20.0, -6.0, 380, false, {}});
   }
   const json g = flight_metrics(s, later, 0.0)["engine_failure"]["steady_glide"];
   ASSERT_FALSE(g.is_null());
   EXPECT_NEAR(g["glide_ratio"].get<double>(), 20.0 / 6.0, 1e-9);
 }
 }  // namespace
+
+// The sweep table's figures: nested ones are found by their dotted names, a null or missing one is
+// an empty cell (nullptr), and a sweep with an engine failure plots the failure's figures instead of
+// the takeoff's.
+TEST(SweepFigures, NestedLookupAndTheFiguresPlotted) {
+  const json takeoff = {{"ground_run_m", 126.4}, {"liftoff_speed_m_s", nullptr}};
+  const json failure = {
+      {"ground_run_m", 120.0},
+      {"engine_failure", {{"touchdown_vertical_speed_m_s", -3.5}, {"steady_glide", {{"glide_ratio", 3.1}}}}}};
+  ASSERT_NE(sweep_figure(takeoff, "ground_run_m"), nullptr);
+  EXPECT_DOUBLE_EQ(sweep_figure(takeoff, "ground_run_m")->get<double>(), 126.4);
+  EXPECT_EQ(sweep_figure(takeoff, "liftoff_speed_m_s"), nullptr);                        // null
+  EXPECT_EQ(sweep_figure(takeoff, "engine_failure.steady_glide.glide_ratio"), nullptr);  // missing block
+  ASSERT_NE(sweep_figure(failure, "engine_failure.steady_glide.glide_ratio"), nullptr);
+  EXPECT_DOUBLE_EQ(sweep_figure(failure, "engine_failure.steady_glide.glide_ratio")->get<double>(), 3.1);
+  EXPECT_EQ(sweep_figure(failure, "engine_failure.steady_glide.glide_ratio.x"), nullptr);  // not an object
+
+  const auto plotted = [](const std::vector<SweepFigure>& f) {
+    std::vector<std::string> p;
+    for (const auto& x : f)
+      if (x.plotted) p.emplace_back(x.path);
+    return p;
+  };
+  const auto only_takeoff = plotted(sweep_figures({takeoff}));
+  ASSERT_EQ(only_takeoff.size(), 4u);
+  EXPECT_EQ(only_takeoff[0], "ground_run_m");
+  const auto with_failure = plotted(sweep_figures({takeoff, failure}));
+  ASSERT_EQ(with_failure.size(), 4u);
+  EXPECT_EQ(with_failure[0], "engine_failure.touchdown_vertical_speed_m_s");
+  EXPECT_EQ(with_failure[3], "engine_failure.steady_glide.glide_ratio");
+}
+
+// The rotor's energy account is read from the last clutch release on: a synthetic rotor driven until
+// 1 s (drive work 2 kJ/s), then giving 10 kJ/s aerodynamically and 1 kJ/s to friction while its
+// kinetic energy falls 10.5 kJ/s — so the balance is off by 0.5/10.5 of the drop, exactly.
+TEST(FlightMetrics, RotorEnergyFromTheClutchRelease) {
+  std::vector<FlightSample> s;
+  for (int k = 0; k <= 60; ++k) {
+    const double t = k / 20.0;
+    FlightSample x{t, 0, 0, 0, 0, 400, t < 1.0, {}};
+    const double after = std::max(0.0, t - 1.0);
+    x.energy.kinetic = 100e3 - 10.5e3 * after;
+    x.energy.drive = 2e3 * std::min(t, 1.0);
+    x.energy.aero = 10e3 * after, x.energy.friction = 1e3 * after;
+    x.energy.thrust = 4e3 * after, x.energy.air = 5e3 * after, x.energy.profile = 1e3 * after;
+    s.push_back(x);
+  }
+  const json e = flight_metrics(s, json::array(), std::nullopt)["rotor_energy"];
+  EXPECT_DOUBLE_EQ(e["from_s"].get<double>(), 1.0);  // the first row with the clutch out
+  EXPECT_DOUBLE_EQ(e["to_s"].get<double>(), 3.0);
+  EXPECT_NEAR(e["kinetic_energy_drop_j"].get<double>(), 21e3, 1e-6);
+  EXPECT_NEAR(e["drive_work_j"].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(e["aero_work_j"].get<double>(), 20e3, 1e-6);
+  EXPECT_NEAR(e["thrust_work_j"].get<double>(), 8e3, 1e-6);
+  EXPECT_NEAR(e["balance_error"].get<double>(), 1.0 / 21.0, 1e-12);
+}
