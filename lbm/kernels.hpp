@@ -55,6 +55,8 @@ struct OpenFaces {
 };
 
 /// Absorbing layer in front of the Outflow faces: it damps what leaves so that it does not reflect.
+/// With `inflow`, also in front of the Inflow faces, where it damps the checkerboard that the face's
+/// equilibrium populations (no non-equilibrium part) excite at τ near ½.
 struct Sponge {
   int thickness = 0;      // cells from an Outflow face (and an Inflow face with `inflow`)
   float strength = 0.0f;  // relaxation towards feq(ρ∞, u∞) at the face, ramped quadratically to 0
