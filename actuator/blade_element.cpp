@@ -104,7 +104,8 @@ std::vector<Vec3> BladeElementDisc::points(const FlapState& flap) const {
 }
 
 DiscLoads BladeElementDisc::loads(const std::vector<Vec3>& air_velocity, double omega, const DiscControls& c,
-                                  const FlapState& flap, const AirProperties& air) const {
+                                  const FlapState& flap, const AirProperties& air,
+                                  const Vec3& hub_rate) const {
   if (air_velocity.size() != std::size_t(point_count()))
     throw core::ConfigError("rotor loads: one air velocity per disc point is needed");
   DiscLoads out;
@@ -129,7 +130,8 @@ DiscLoads BladeElementDisc::loads(const std::vector<Vec3>& air_velocity, double 
       const std::size_t k = std::size_t(index(i, j));
       const double r = radius_[std::size_t(i)];
       const Vec3 p = r * ax.e_r;
-      const Vec3 v_blade = omega * spin.cross(p) + r * beta_rate * ax.e_n;
+      const Vec3 v_motion = r * beta_rate * ax.e_n + hub_rate.cross(p);  // besides the spin
+      const Vec3 v_blade = omega * spin.cross(p) + v_motion;
       const Vec3 v_rel = air_velocity[k] - v_blade;
       const double u_t = -v_rel.dot(ax.e_t), u_p = -v_rel.dot(ax.e_n);
       const double u2 = u_t * u_t + u_p * u_p;
@@ -152,7 +154,7 @@ DiscLoads BladeElementDisc::loads(const std::vector<Vec3>& air_velocity, double 
       out.point_force_n[k] = -weight * f;
       out.air_power_w -= weight * f.dot(air_velocity[k]);
       out.profile_power_w += weight * q * sc.cd * u;  // f·v_rel: lift is normal to v_rel, drag along it
-      out.flap_power_w += weight * r * beta_rate * f.dot(ax.e_n);
+      out.flap_power_w += weight * f.dot(v_motion);
       out.alpha_rad[k] = alpha;
       out.mach[k] = u / air.speed_of_sound_m_s;
       out.normal_force_n_m[k] = f.dot(ax.e_n);

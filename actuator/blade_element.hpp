@@ -74,7 +74,8 @@ struct DiscLoads {
   /// Where that power goes (power_w = air_power_w + profile_power_w + flap_power_w, exactly): the
   /// work rate of the rotor's forces on the air at the air velocity given (its frame), the section
   /// drag's dissipation D·W (W the speed of the air relative to the section), and the flapping
-  /// motion's share (the blade's normal force times its flapping velocity: 0 in a steady teeter).
+  /// motion's share (the blade's force times its velocity from flapping and from the hub's own
+  /// rotation: 0 in a steady teeter on a hub that does not rotate).
   double air_power_w = 0.0, profile_power_w = 0.0, flap_power_w = 0.0;
   /// One blade's aerodynamic moment about its flap hinge (on the shaft axis), flap-up positive:
   /// mean and first harmonics (1/π)∫M cos ψ dψ, (1/π)∫M sin ψ dψ.
@@ -99,10 +100,13 @@ class BladeElementDisc {
   double azimuth_rad(int j) const;
   /// Section positions (hub axes, m) for a flapping state: where the flow is sampled and loads go.
   std::vector<Vec3> points(const FlapState& flap) const;
-  /// Loads for the air velocity (m/s, hub axes, relative to the hub) at each point of points().
-  /// `omega_rad_s` ≥ 0 is the rotor speed in its sense of rotation.
+  /// Loads for the air velocity (m/s, hub axes, relative to the hub centre) at each point of points().
+  /// `omega_rad_s` ≥ 0 is the rotor speed in its sense of rotation; `hub_rate_rad_s` the angular
+  /// velocity of the hub axes themselves (the aircraft's pitch and roll rates, hub axes), which moves
+  /// each section by ω_h × r on top of its spin and flapping.
   DiscLoads loads(const std::vector<Vec3>& air_velocity, double omega_rad_s, const DiscControls& controls,
-                  const FlapState& flap, const AirProperties& air) const;
+                  const FlapState& flap, const AirProperties& air,
+                  const Vec3& hub_rate_rad_s = Vec3::Zero()) const;
 
  private:
   RotorGeometry geo_;

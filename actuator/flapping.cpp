@@ -7,13 +7,17 @@ namespace gyro::actuator {
 
 TeeterSolution solve_teeter(const BladeElementDisc& disc, const std::vector<Vec3>& air_velocity, double omega,
                             const DiscControls& controls, double precone_rad, const FlapState& guess,
-                            const AirProperties& air) {
+                            const AirProperties& air, const HubRotation& hub) {
   TeeterSolution s;
   s.flap = guess;
   s.flap.coning_rad = precone_rad;
+  // first harmonics of the Coriolis flap moment, (1/π)∮ M cos ψ and (1/π)∮ M sin ψ
+  const double coriolis = 2.0 * hub.blade_flap_inertia_kg_m2 * omega;
+  const Eigen::Vector2d coriolis_harmonics(coriolis * disc.geometry().sense * hub.rate_rad_s.x(),
+                                           coriolis * hub.rate_rad_s.y());
   auto residual = [&](const FlapState& f, DiscLoads* keep) {
-    DiscLoads l = disc.loads(air_velocity, omega, controls, f, air);
-    Eigen::Vector2d r(l.flap_moment_cos_n_m, l.flap_moment_sin_n_m);
+    DiscLoads l = disc.loads(air_velocity, omega, controls, f, air, hub.rate_rad_s);
+    Eigen::Vector2d r = Eigen::Vector2d(l.flap_moment_cos_n_m, l.flap_moment_sin_n_m) + coriolis_harmonics;
     if (keep) *keep = std::move(l);
     return r;
   };
@@ -37,6 +41,14 @@ TeeterSolution solve_teeter(const BladeElementDisc& disc, const std::vector<Vec3
   }
   s.residual_n_m = r.norm();
   return s;
+}
+
+FlapState hover_rate_flapping(const HubRotation& hub, double omega, double lock, int sense) {
+  const double p = hub.rate_rad_s.x() / omega, q = hub.rate_rad_s.y() / omega;
+  FlapState f;
+  f.a1_rad = sense * p + 16.0 * q / lock;
+  f.b1_rad = q - 16.0 * sense * p / lock;
+  return f;
 }
 
 FlapState closed_form_flapping(double mu, double lambda, double theta0, double twist, double coning) {

@@ -6,8 +6,12 @@
 namespace gyro::actuator {
 
 LatticeRotor::LatticeRotor(BladeElementDisc disc, core::LatticeUnits units, AirProperties air,
-                           std::optional<double> precone)
-    : disc_(std::move(disc)), units_(units), air_(air), precone_(precone) {
+                           std::optional<double> precone, double blade_flap_inertia)
+    : disc_(std::move(disc)),
+      units_(units),
+      air_(air),
+      precone_(precone),
+      blade_flap_inertia_(blade_flap_inertia) {
   if (precone_) state_.flap.coning_rad = *precone_;
 }
 
@@ -40,13 +44,14 @@ const RotorState& LatticeRotor::update(
                     k, points[k][0], points[k][1], points[k][2]));
     air[k] = world_to_hub * (u - pose.velocity_m_s);
   }
+  const HubRotation hub{world_to_hub * pose.rate_rad_s, blade_flap_inertia_};
   if (precone_) {
-    TeeterSolution s = solve_teeter(disc_, air, omega, controls, *precone_, state_.flap, air_);
+    TeeterSolution s = solve_teeter(disc_, air, omega, controls, *precone_, state_.flap, air_, hub);
     state_.flap = s.flap;
     state_.loads = std::move(s.loads);
     state_.flap_iterations = s.iterations;
   } else {
-    state_.loads = disc_.loads(air, omega, controls, state_.flap, air_);
+    state_.loads = disc_.loads(air, omega, controls, state_.flap, air_, hub.rate_rad_s);
     state_.flap_iterations = 0;
   }
   state_.force_world_n = pose.hub_to_world * state_.loads.force_n;

@@ -15,12 +15,13 @@
 namespace gyro::actuator {
 
 /// Where a disc sits in the lattice frame: hub centre in metres from the centre of cell (0, 0, 0),
-/// the hub-to-world rotation, and the hub's own velocity relative to the lattice frame (the aircraft's
-/// rotation moves it; zero in 3-DOF).
+/// the hub-to-world rotation, the hub's own velocity relative to the lattice frame (the aircraft's
+/// rotation moves it; zero in 3-DOF) and its angular velocity (the aircraft's, lattice axes).
 struct HubPose {
   Vec3 centre_m = Vec3::Zero();
   core::Quat hub_to_world = core::Quat::Identity();
   Vec3 velocity_m_s = Vec3::Zero();
+  Vec3 rate_rad_s = Vec3::Zero();
 };
 
 /// Hub axes of a rotor on the aircraft: the body attitude (body to world), then the rotor shaft pitch
@@ -51,9 +52,10 @@ struct RotorState {
 class LatticeRotor {
  public:
   /// `teetering_precone_rad`: set for a teetering rotor (teeter angles solved each step); unset, the
-  /// disc keeps the flapping state given to update() (a propeller: none).
+  /// disc keeps the flapping state given to update() (a propeller: none). `blade_flap_inertia_kg_m2`:
+  /// one blade's inertia about its flap hinge, for the Coriolis moment of a rotating hub.
   LatticeRotor(BladeElementDisc disc, core::LatticeUnits units, AirProperties air,
-               std::optional<double> teetering_precone_rad);
+               std::optional<double> teetering_precone_rad, double blade_flap_inertia_kg_m2 = 0.0);
 
   const BladeElementDisc& disc() const { return disc_; }
   /// Disc points for the current flapping state in lattice coordinates (where the flow is sampled).
@@ -73,6 +75,7 @@ class LatticeRotor {
   core::LatticeUnits units_;
   AirProperties air_;
   std::optional<double> precone_;
+  double blade_flap_inertia_ = 0.0;
   RotorState state_;
 };
 

@@ -78,7 +78,7 @@ const SurfaceLoads& LiftingSurfaces::update(
     const std::function<std::vector<std::array<double, 3>>(const std::vector<std::array<double, 3>>&)>&
         lattice_velocity,
     const Vec3& cg_lattice, const core::Quat& body_to_world, SourceSpreader& spreader,
-    const std::vector<lbm::Flag>& flags) {
+    const std::vector<lbm::Flag>& flags, const Vec3& body_rate_world) {
   if (count_ == 0) return state_;
   std::vector<std::array<double, 3>> pts(count_);
   for (std::size_t k = 0; k < count_; ++k) {
@@ -88,7 +88,9 @@ const SurfaceLoads& LiftingSurfaces::update(
   const auto u = lattice_velocity(pts);
   std::vector<Vec3> air(count_);
   for (std::size_t k = 0; k < count_; ++k) {
-    air[k] = Vec3(u[k][0], u[k][1], u[k][2]) * (units_.dx_m / units_.dt_s);
+    // the air relative to the element, which the aircraft's rotation moves at ω × r
+    air[k] = Vec3(u[k][0], u[k][1], u[k][2]) * (units_.dx_m / units_.dt_s) -
+             body_rate_world.cross(body_to_world * elements_[k].point);
     if (!air[k].allFinite())
       throw core::SimulationError(
           core::fmt("lifting surface element {} at lattice ({:.1f}, {:.1f}, {:.1f}): the "

@@ -54,14 +54,13 @@ class LiftingSurfaces {
   SurfaceLoads loads(const std::vector<Vec3>& air_m_s, const core::Quat& body_to_world) const;
   /// One coupling step: sample the lattice (`lattice_velocity`, lattice units at lattice points) at the
   /// elements of an aircraft whose c.g. is at `cg_lattice` (lattice coordinates), add the reactions
-  /// to `spreader`, and return the loads. The sampled velocity is taken as the air's velocity relative
-  /// to the element: exact while the attitude is held (3-DOF, the lattice moves with the c.g.); a
-  /// rotating aircraft would add ω × r.
+  /// to `spreader`, and return the loads. The air's velocity relative to an element is the sampled
+  /// one less ω × r of the aircraft's rotation `body_rate_world` (world axes; zero in 3-DOF).
   const SurfaceLoads& update(
       const std::function<std::vector<std::array<double, 3>>(const std::vector<std::array<double, 3>>&)>&
           lattice_velocity,
       const Vec3& cg_lattice, const core::Quat& body_to_world, SourceSpreader& spreader,
-      const std::vector<lbm::Flag>& flags);
+      const std::vector<lbm::Flag>& flags, const Vec3& body_rate_world = Vec3::Zero());
   const SurfaceLoads& state() const { return state_; }
 
  private:

@@ -40,12 +40,24 @@ void read_blade(ParamReader& r, actuator::RotorGeometry& g, const std::string& f
   } else {
     g.stations = {{0.0, r.number("chord_m", chord, 0.005, 5.0), r.number("twist_deg", 0.0, -45, 45) * kDeg}};
   }
-  const std::string airfoil =
-      path_beside(file, r.text("airfoil", "../../data/airfoils/naca0015_sheldahl_klimas_1981.txt"));
-  try {
-    g.airfoil = std::make_shared<actuator::AirfoilTable>(actuator::load_airfoil_table(airfoil));
-  } catch (const core::ConfigError& e) {
-    r.reject("airfoil", e.what());
+  const std::string airfoil_key = r.text("airfoil", "../../data/airfoils/naca0015_sheldahl_klimas_1981.txt");
+  if (airfoil_key == "analytic") {
+    // linear lift to ±cl_max and the drag polar δ0 + δ1 α + δ2 α² of the classical gyroplane models
+    // (DESIGN.md §11: VPM M16 a = 5.75/rad, δ = 0.0085 − 0.0226 α + 0.45 α²)
+    actuator::AnalyticPolarParams p;
+    p.lift_slope_per_rad = r.number("lift_slope_per_rad", p.lift_slope_per_rad, 0.5, 8.0);
+    p.cl_max = r.number("cl_max", p.cl_max, 0.2, 3.0);
+    const auto d = r.numbers("drag_polar", {p.delta0, p.delta1, p.delta2}, -1.0, 5.0);
+    if (d.size() != 3) r.reject("drag_polar", "must hold three numbers [δ0, δ1, δ2]");
+    p.delta0 = d[0], p.delta1 = d[1], p.delta2 = d[2];
+    g.airfoil = std::make_shared<actuator::AnalyticPolar>(p, "analytic");
+  } else {
+    try {
+      g.airfoil = std::make_shared<actuator::AirfoilTable>(
+          actuator::load_airfoil_table(path_beside(file, airfoil_key)));
+    } catch (const core::ConfigError& e) {
+      r.reject("airfoil", e.what());
+    }
   }
   const std::string sense = r.choice("sense", "counter-clockwise", {"counter-clockwise", "clockwise"});
   g.sense = sense == "clockwise" ? -1 : +1;

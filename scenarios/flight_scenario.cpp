@@ -12,6 +12,8 @@ namespace gyro::scenarios {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+}  // namespace
+
 void read_domain(ParamReader& d, DomainSpec& s) {
   s.lattice = d.choice("lattice", s.lattice, {"D3Q19", "D3Q27"});
   s.collision = d.choice("collision", "TRT", {"BGK", "TRT"}) == "BGK" ? lbm::CollisionKind::Bgk
@@ -32,6 +34,8 @@ void read_domain(ParamReader& d, DomainSpec& s) {
   s.ease_in_s = d.number("ease_in_s", s.ease_in_s, 0.0, 100);
   d.finish();
 }
+
+namespace {
 
 void read_controls(ParamReader& c, Controls& k) {
   k.rotor_pitch = read_schedule(c, "rotor_pitch", "deg", 0.0, -10, 45, kDeg);
@@ -93,25 +97,29 @@ Event read_event(ParamReader& e) {
 }
 }  // namespace
 
+Aircraft read_named_aircraft(ParamReader& top, const std::string& file, toml::table& aircraft_table) {
+  const std::string aircraft_file = path_beside(file, top.text("aircraft", ""));
+  if (!std::filesystem::is_regular_file(aircraft_file))
+    top.reject("aircraft",
+               "names " + aircraft_file + ", which is not a file (paths are relative to " + file + ")");
+  aircraft_table = load_toml(aircraft_file);
+  // "key=value" changes to the aircraft for this file (e.g. a stronger pre-rotator for a jump)
+  for (const std::string& a : top.strings("aircraft_set", {})) {
+    try {
+      apply_override(aircraft_table, a);
+    } catch (const core::ConfigError& e) {
+      top.reject("aircraft_set", "\"" + a + "\": " + e.what());
+    }
+  }
+  return read_aircraft(aircraft_table, aircraft_file);
+}
+
 FlightScenario read_flight_scenario(toml::table& scenario, const std::string& file) {
   FlightScenario f;
   f.file = file;
   ParamReader top(scenario, file, "");
   f.description = top.text("description", "");
-  const std::string aircraft_file = path_beside(file, top.text("aircraft", ""));
-  if (!std::filesystem::is_regular_file(aircraft_file))
-    top.reject("aircraft",
-               "names " + aircraft_file + ", which is not a file (paths are relative to the scenario)");
-  f.aircraft_table = load_toml(aircraft_file);
-  // "key=value" changes to the aircraft for this scenario (e.g. a stronger pre-rotator for a jump)
-  for (const std::string& a : top.strings("aircraft_set", {})) {
-    try {
-      apply_override(f.aircraft_table, a);
-    } catch (const core::ConfigError& e) {
-      top.reject("aircraft_set", "\"" + a + "\": " + e.what());
-    }
-  }
-  f.aircraft = read_aircraft(f.aircraft_table, aircraft_file);
+  f.aircraft = read_named_aircraft(top, file, f.aircraft_table);
   const std::string freedom = top.choice("freedom", "3dof", {"3dof", "6dof"});
   if (freedom == "6dof")
     top.reject("freedom",

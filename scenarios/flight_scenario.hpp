@@ -99,6 +99,13 @@ struct FlightScenario {
   Vec3 wind_m_s = Vec3::Zero();
 };
 
+/// The aircraft file named by `aircraft` in a scenario or study file (relative to it), with the
+/// file's `aircraft_set = ["key=value", ...]` changes applied; `aircraft_table` receives it resolved.
+Aircraft read_named_aircraft(ParamReader& top, const std::string& file, toml::table& aircraft_table);
+
+/// Reads a [domain] table (every key checked).
+void read_domain(ParamReader& d, DomainSpec& s);
+
 /// Reads the scenario (the defaults it used are recorded in `scenario`) and the aircraft file it names.
 FlightScenario read_flight_scenario(toml::table& scenario, const std::string& file);
 

@@ -1,5 +1,5 @@
 /// gyrosim — command line. `gyrosim run FILE --out DIR`, `gyrosim sweep FILE --vary KEY=A:B:STEP`,
-/// `gyrosim bench`, `gyrosim cases`.
+/// `gyrosim study tailplane FILE`, `gyrosim bench`, `gyrosim cases`.
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
@@ -20,6 +20,7 @@
 #include "scenarios/flight_run.hpp"
 #include "scenarios/params.hpp"
 #include "scenarios/run_output.hpp"
+#include "scenarios/tailplane_study.hpp"
 #include "scenarios/validation_cases.hpp"
 
 namespace {
@@ -113,6 +114,19 @@ int main(int argc, char** argv) {
   bench->add_flag("--no-frames", no_frames, "skip the flow-picture cost (1280x720)");
   bench->add_flag("--frames-only", frames_only, "only the flow-picture cost");
 
+  auto* study =
+      app.add_subcommand("study", "a parametric study: `study tailplane FILE` (trim, modes, tail flow)");
+  std::string study_kind, study_file, study_out;
+  std::vector<std::string> study_sets;
+  bool study_overwrite = false;
+  study->add_option("kind", study_kind, "which study: tailplane")
+      ->required()
+      ->check(CLI::IsMember({"tailplane"}));
+  study->add_option("file", study_file, "study file (TOML)")->required()->check(CLI::ExistingFile);
+  study->add_option("--out", study_out, "output folder (default runs/<study file name>)");
+  study->add_option("--set", study_sets, "override a key (repeatable)");
+  study->add_flag("--overwrite", study_overwrite, "replace a finished study in the output folder");
+
   auto* cases = app.add_subcommand("cases", "list the validation cases");
 
   CLI11_PARSE(app, argc, argv);
@@ -131,6 +145,17 @@ int main(int argc, char** argv) {
                                   ? "runs/" + std::filesystem::path(sweep_file).stem().string() + "_sweep"
                                   : sweep_out;
       return scenarios::run_sweep(scenario, sweep_file, axes, dir) == 0 ? 0 : 3;
+    }
+    if (*study) {
+      toml::table t = scenarios::load_toml(study_file);
+      for (const auto& s : study_sets) scenarios::apply_override(t, s);
+      const auto spec = scenarios::read_tailplane_study(t, study_file);  // all checked before any output
+      const std::string dir =
+          study_out.empty() ? "runs/" + std::filesystem::path(study_file).stem().string() : study_out;
+      const auto sum = scenarios::run_tailplane_study(spec, dir, study_overwrite);
+      bool all = true;
+      for (const auto& c : sum["cases"]) all = all && c["trim"]["converged"].get<bool>();
+      return all ? 0 : 3;
     }
     if (*bench) {
       bo.sizes = parse_ints(sizes);

@@ -158,8 +158,9 @@ json fly(const FlightScenario& f, const RunOutput& out) {
                  cfg.tau, tau_air, d.smagorinsky_c, nu_eff, 30, 2 * radius * 30 / nu_eff);
 
   // --- actuators and dynamics ---------------------------------------------------------------------
+  // one blade's flap inertia: the rotor's inertia shared by its blades (hinge on the shaft axis)
   actuator::LatticeRotor rotor(actuator::BladeElementDisc(ac.rotor.geometry, ac.rotor.grid), units, air,
-                               ac.rotor_precone_rad);
+                               ac.rotor_precone_rad, ac.rotor_speed.inertia_kg_m2 / ac.rotor.geometry.blades);
   actuator::LatticeRotor prop(actuator::BladeElementDisc(ac.propeller.geometry, ac.propeller.grid), units,
                               air, std::nullopt);
   actuator::LiftingSurfaces surfaces(ac.surfaces, units, air);

@@ -160,3 +160,40 @@ TEST(BladeElementDisc, SenseOfRotationMirrors) {
   EXPECT_NEAR(sa.flap.a1_rad, sb.flap.a1_rad, 1e-9);
   EXPECT_NEAR(sa.flap.b1_rad, sb.flap.b1_rad, 1e-9);  // b1 is defined in the sense of rotation
 }
+
+// A hub turning in pitch and roll (hover, uniform inflow, linear lift, no drag or precone): the
+// teeter lags the shaft by the closed form of Bramwell §4.4 / Johnson §5.7,
+//   a1 = s p̄ + 16 q̄_h/γ,  b1 = q̄_h − 16 s p̄/γ,
+// which holds to first order in the rates (they are 0.5 % of Ω here) and with the exact integrals of
+// r³ (the midpoint sum over 40 strips is 0.02 % low); 2 % covers both and the small inflow angles.
+// A nose-up pitch rate (q_h < 0) tilts the disc forward relative to the shaft.
+TEST(TeeteringFlapping, HubRatesMatchTheHoverClosedForm) {
+  const double omega = 40.0, rho = 1.225, tip = omega * 4.2;
+  for (int sense : {+1, -1}) {
+    RotorGeometry g = rotor(0.0);
+    g.sense = sense;
+    const BladeElementDisc disc(g, {40, 72});
+    const double lock = 8.0, inertia = rho * kLiftSlope * 0.2 * std::pow(4.2, 4) / lock;
+    const auto v = uniform(disc, Vec3(0, 0, -0.02 * tip));
+    for (const Vec3& rate : {Vec3(0, -0.2, 0), Vec3(0.15, 0, 0), Vec3(-0.1, 0.12, 0)}) {
+      const HubRotation hub{rate, inertia};
+      const TeeterSolution s =
+          solve_teeter(disc, v, omega, {0.1, 0, 0}, 0.0, {}, AirProperties{rho, 1.8e-5, 340.0}, hub);
+      const FlapState ref = hover_rate_flapping(hub, omega, lock, sense);
+      const double scale = std::hypot(ref.a1_rad, ref.b1_rad);
+      EXPECT_NEAR(s.flap.a1_rad, ref.a1_rad, 0.02 * scale)
+          << "sense " << sense << " rate " << rate.transpose();
+      EXPECT_NEAR(s.flap.b1_rad, ref.b1_rad, 0.02 * scale)
+          << "sense " << sense << " rate " << rate.transpose();
+      if (rate.x() == 0 && rate.y() < 0) {
+        EXPECT_LT(s.flap.a1_rad, 0.0);  // disc forward of the shaft
+      }
+      std::printf("[teeter rate] sense %+d rate (%.2f, %.2f): a1 %.6f (closed %.6f)  b1 %.6f (closed %.6f)\n",
+                  sense, rate.x(), rate.y(), s.flap.a1_rad, ref.a1_rad, s.flap.b1_rad, ref.b1_rad);
+      // the power split still adds up with the hub's rotation in it
+      const DiscLoads& l = s.loads;
+      EXPECT_NEAR(l.air_power_w + l.profile_power_w + l.flap_power_w, l.power_w,
+                  1e-9 * (std::abs(l.air_power_w) + std::abs(l.flap_power_w) + 1.0));
+    }
+  }
+}

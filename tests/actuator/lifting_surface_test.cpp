@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 
+#include "actuator/lattice_rotor.hpp"
 #include "lbm/lattice.hpp"
 #include "lbm/solver.hpp"
 
@@ -32,6 +34,18 @@ actuator::SurfacePanel panel(const char* name, Vec3 root, Vec3 tip, double chord
 }
 const core::LatticeUnits kUnits{0.2, 1e-3, 1.225};
 const actuator::AirProperties kAir;
+
+/// A 40×24×16 lattice of far-field faces holding a uniform stream −u_lat along x.
+std::unique_ptr<lbm::Solver<lbm::D3Q19>> uniform_stream(double u_lat) {
+  lbm::SolverConfig cfg;
+  cfg.extent = {40, 24, 16};
+  cfg.faces.fill(lbm::FaceKind::FarField);
+  cfg.u_inf = {-u_lat, 0, 0};
+  auto s = std::make_unique<lbm::Solver<lbm::D3Q19>>(cfg);
+  s->commit_geometry();
+  s->initialize_uniform(1.0, cfg.u_inf);
+  return s;
+}
 }  // namespace
 
 // A tailplane of two halves (span 2 × 1 m, chord 0.44 m: S = 0.88 m², about the VPM M16's) at 3°
@@ -71,24 +85,14 @@ TEST(LiftingSurfaces, FinSideForceInSideslip) {
 
 // The reaction reaches the lattice in full: the spread cell forces sum to −(the surfaces' load).
 TEST(LiftingSurfaces, ReactionSpreadIntoTheLatticeSumsToTheLoad) {
-  lbm::SolverConfig cfg;
-  cfg.extent = {40, 24, 16};
-  cfg.faces.fill(lbm::FaceKind::FarField);
   const double u_lat = 0.05;
-  cfg.u_inf = {-u_lat, 0, 0};
-  lbm::Solver<lbm::D3Q19> solver(cfg);
-  solver.commit_geometry();
-  solver.initialize_uniform(1.0, cfg.u_inf);
+  auto solver_ptr = uniform_stream(u_lat);
+  auto& solver = *solver_ptr;
   actuator::LiftingSurfaces tail({panel("left", {-1.0, 0, 0}, {-1.0, 1, 0}, 0.44, 3.0),
                                   panel("right", {-1.0, 0, 0}, {-1.0, -1, 0}, 0.44, 3.0)},
                                  kUnits, kAir);
   actuator::SourceSpreader sp(solver.grid());
-  const auto sampler = [&](const std::vector<std::array<double, 3>>& pts) {
-    const auto m = solver.sample(pts);
-    std::vector<std::array<double, 3>> v(m.size());
-    for (std::size_t k = 0; k < m.size(); ++k) v[k] = {m[k].ux, m[k].uy, m[k].uz};
-    return v;
-  };
+  const auto sampler = actuator::lattice_sampler(solver);
   const auto& l = tail.update(sampler, Vec3(25, 11.5, 8), core::Quat::Identity(), sp, solver.host_flags());
   // the sampled stream is the far field: 0.05 dx/dt = 10 m/s from ahead
   const double u = kUnits.to_si_velocity(u_lat);
@@ -96,4 +100,25 @@ TEST(LiftingSurfaces, ReactionSpreadIntoTheLatticeSumsToTheLoad) {
   EXPECT_NEAR(l.force_world_n.z(), lift, 1e-5 * lift);  // float32 lattice velocity
   const double spread_z = kUnits.to_si_force(sp.spread_total()[2] + sp.lost_total()[2]);
   EXPECT_NEAR(spread_z, -l.force_world_n.z(), 1e-9 * lift);
+}
+
+// A nose-up pitch rate q (about −y in these axes) moves a tail 1 m behind the c.g. down at q·1 m, so
+// the air meets it from below: its lift is that of strip theory in the air (−U, 0, q l), larger, and
+// its nose-down moment grows — the tail's pitch damping.
+TEST(LiftingSurfaces, PitchRateMovesTheAirAtTheTail) {
+  auto solver_ptr = uniform_stream(0.05);
+  auto& solver = *solver_ptr;
+  actuator::LiftingSurfaces tail({panel("left", {-1.0, 0, 0}, {-1.0, 1, 0}, 0.44, 3.0),
+                                  panel("right", {-1.0, 0, 0}, {-1.0, -1, 0}, 0.44, 3.0)},
+                                 kUnits, kAir);
+  actuator::SourceSpreader sp(solver.grid());
+  const auto sampler = actuator::lattice_sampler(solver);
+  const double q = 0.5, u = kUnits.to_si_velocity(0.05);
+  const auto still = tail.update(sampler, Vec3(25, 11.5, 8), core::Quat::Identity(), sp, solver.host_flags());
+  const auto turning = tail.update(sampler, Vec3(25, 11.5, 8), core::Quat::Identity(), sp,
+                                   solver.host_flags(), Vec3(0, -q, 0));
+  const auto ref = tail.loads(std::vector<Vec3>(10, Vec3(-u, 0, q * 1.0)), core::Quat::Identity());
+  EXPECT_NEAR(turning.force_world_n.z(), ref.force_world_n.z(), 1e-5 * ref.force_world_n.z());
+  EXPECT_NEAR(turning.force_world_n.x(), ref.force_world_n.x(), 1e-5 * ref.force_world_n.z());
+  EXPECT_GT(turning.moment_world_n_m.y(), 1.2 * still.moment_world_n_m.y());  // Δα = q l/U = 2.9° on 3°
 }

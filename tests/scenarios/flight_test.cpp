@@ -12,6 +12,7 @@
 #include "scenarios/flight_run.hpp"
 #include "scenarios/flight_scenario.hpp"
 #include "scenarios/schedule.hpp"
+#include "support/config_error.hpp"
 
 using namespace gyro;
 using namespace gyro::scenarios;
@@ -19,14 +20,7 @@ using namespace gyro::scenarios;
 namespace {
 const std::string kAircraft = std::string(GYRO_SOURCE_DIR) + "/scenarios/aircraft/demo_gyroplane.toml";
 
-std::string config_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const core::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::config_error;
 }  // namespace
 
 // Piecewise-linear interpolation, held outside the points: exact by construction of the values used.
