@@ -7,10 +7,12 @@ if(GYRO_WERROR)
   target_compile_options(gyro_options INTERFACE -Werror)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC 12 reports its own AVX-512 intrinsics (`__m512d __Y = __Y;` in avx512fintrin.h, inlined
-    # into Eigen reductions at -O1 -march=native) as maybe-uninitialized, and std::string
-    # concatenation as -Wrestrict (GCC bug 105329): false positives in system headers. They stay
-    # warnings; every other warning is an error.
-    target_compile_options(gyro_options INTERFACE -Wno-error=maybe-uninitialized -Wno-error=restrict)
+    # into Eigen reductions at -O1 -march=native) as maybe-uninitialized — and, inlined into Eigen's
+    # EigenSolver with the sanitizers on, as uninitialized — and std::string concatenation as
+    # -Wrestrict (GCC bug 105329): false positives in system headers. They stay warnings under GCC;
+    # the clang builds (offload-host) keep -Wuninitialized an error for the project's own code.
+    target_compile_options(gyro_options INTERFACE -Wno-error=maybe-uninitialized -Wno-error=uninitialized
+                                                  -Wno-error=restrict)
   endif()
 endif()
 if(GYRO_NATIVE)
