@@ -1,9 +1,12 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# `unit_tests` builds only what `ctest -L unit` runs (the sanitizer stage of CI builds just that).
+# `unit_tests` and `validation_tests` build only what `ctest -L unit` and `-L validation` run (the
+# sanitizer and offload-host stages of CI build just those, not the slow tests and benchmarks).
 add_custom_target(unit_tests)
 add_dependencies(unit_tests gyrosim)
+add_custom_target(validation_tests)
+add_dependencies(validation_tests gyrosim)
 
 # gyro_test(NAME LABEL SOURCES...): one GoogleTest executable, its tests registered with CTest.
 function(gyro_test name label)
@@ -13,6 +16,8 @@ function(gyro_test name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
   if(label STREQUAL "unit")
     add_dependencies(unit_tests ${name})
+  elseif(label STREQUAL "validation")
+    add_dependencies(validation_tests ${name})
   endif()
 endfunction()
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 #include "core/error.hpp"
@@ -74,8 +75,11 @@ TEST(Linearisation, LanchesterPhugoid) {
   x0 << v0, 0.0;
   const Linearisation lin = linearise(f, x0, VectorXd(), Eigen::Vector2d(1e-3, 1e-4), VectorXd());
   EXPECT_LT(lin.f0.norm(), 1e-12);  // it is the equilibrium
-  const Eigen::VectorXcd l = lin.a.eigenvalues();
-  const Mode mode = mode_of(l[0].imag() > 0 ? l[0] : l[1]);
+  // The 2×2 eigenvalues in closed form, λ = tr/2 ± √(tr²/4 − det) (no EigenSolver in this file: it
+  // doubles the file's compile time).
+  const double tr = lin.a.trace(), det = lin.a.determinant();
+  const std::complex<double> l = tr / 2 + std::sqrt(std::complex<double>(tr * tr / 4 - det));
+  const Mode mode = mode_of(l.imag() > 0 ? l : std::conj(l));
   EXPECT_TRUE(mode.oscillatory);
   EXPECT_NEAR(mode.natural_frequency_rad_s / (std::sqrt(2.0) * kG / v0), 1.0, 1e-7);
   EXPECT_NEAR(mode.damping_ratio * std::sqrt(2.0) * e, 1.0, 1e-6);
