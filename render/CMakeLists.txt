@@ -5,5 +5,5 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 
-add_library(gyro_render image.cpp colormap.cpp ticks.cpp contours.cpp font.cpp canvas.cpp slice_view.cpp plot.cpp isosurface.cpp view3d.cpp)
+add_library(gyro_render image.cpp colormap.cpp ticks.cpp contours.cpp font.cpp canvas.cpp slice_view.cpp plot.cpp isosurface.cpp view3d.cpp vtk.cpp)
 target_link_libraries(gyro_render PUBLIC gyro_core PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)

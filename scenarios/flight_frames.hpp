@@ -98,9 +98,10 @@ std::map<std::string, double> write_views(const FrameSpec& spec, const FlowVolum
 
 /// The flow in a box of lattice cells, in picture axes and SI; NaN where there is no fluid.
 struct FlowVolume {
-  render::ScalarField3D shape;          // the cells' geometry (values unused)
-  std::array<std::vector<float>, 3> u;  // velocity along x, y, z, m/s
-  std::vector<float> vorticity;         // |∇×u|, 1/s
+  render::ScalarField3D shape;              // the cells' geometry (values unused)
+  std::array<std::vector<float>, 3> u;      // velocity along x, y, z, m/s
+  std::vector<float> vorticity;             // |∇×u|, 1/s
+  std::array<std::vector<float>, 3> omega;  // ∇×u along x, y, z, 1/s
   std::vector<float> q;     // Q = ½(‖Ω‖² − ‖S‖²), 1/s² (> 0 in vortex cores; Hunt et al. 1988)
   std::vector<float> cp;    // (p − p∞) / (½ ρ V_tip²)
   std::vector<float> body;  // 1 on fuselage cells, 0 elsewhere
@@ -139,6 +140,7 @@ FlowVolume read_box(const lbm::Solver<L>& s, std::array<int, 3> lo, std::array<i
   v.shape.nx = bx, v.shape.ny = by, v.shape.nz = bz, v.shape.dx = axes.dx_m;
   v.shape.x0 = o.x(), v.shape.y0 = o.y(), v.shape.z0 = o.z();
   for (auto& c : v.u) c.assign(count, NAN);
+  for (auto& c : v.omega) c.assign(count, NAN);
   v.vorticity.assign(count, NAN), v.q.assign(count, NAN), v.cp.assign(count, NAN), v.body.assign(count, 0.0f);
   std::vector<Vec3> vel(count, Vec3::Zero());
   std::vector<char> fluid(count, 0);
@@ -183,6 +185,7 @@ FlowVolume read_box(const lbm::Solver<L>& s, std::array<int, 3> lo, std::array<i
         }
         const Vec3 curl(grad(2, 1) - grad(1, 2), grad(0, 2) - grad(2, 0), grad(1, 0) - grad(0, 1));
         v.vorticity[p] = float(curl.norm());
+        for (int a = 0; a < 3; ++a) v.omega[a][p] = float(curl[a]);
         const Eigen::Matrix3d strain = 0.5 * (grad + grad.transpose()),
                               spin = 0.5 * (grad - grad.transpose());
         v.q[p] = float(0.5 * (spin.squaredNorm() - strain.squaredNorm()));

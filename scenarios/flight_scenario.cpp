@@ -165,6 +165,7 @@ FlightScenario read_flight_scenario(toml::table& scenario, const std::string& fi
     ParamReader o(top.table("outputs"), file, "outputs.");
     f.history_interval_s = o.number("history_interval_s", 0.05, 1e-6, 1e3);
     f.plots = o.boolean("plots", true);
+    f.volume_every_s = o.number("volume_every_s", 0.0, 0.0, 1e6);
     FrameSpec& fr = f.frames;
     fr.times_s = o.numbers("frames", {}, 0.0, 1e6);
     fr.at_events = o.strings("frames_at_events", {});
@@ -182,6 +183,9 @@ FlightScenario read_flight_scenario(toml::table& scenario, const std::string& fi
     if (!std::is_sorted(fr.times_s.begin(), fr.times_s.end()) ||
         std::adjacent_find(fr.times_s.begin(), fr.times_s.end()) != fr.times_s.end())
       o.reject("frames", "times must increase strictly");
+    if (!fr.times_s.empty() && fr.times_s.back() > f.stop.time_s)
+      o.reject("frames", core::fmt("asks for t = {} s, after the end of the run (stop.time_s = {} s)",
+                                   fr.times_s.back(), f.stop.time_s));
     fr.fields = o.choices("frame_fields", fr.fields, {"speed", "ux", "uy", "uz", "vorticity", "q", "cp"});
     fr.planes = o.choices("frame_planes", fr.planes, {"xz", "xy", "yz"});
     fr.view_fields = o.choices("frame_views", {}, {"speed", "ux", "uy", "uz", "vorticity", "q", "cp"});

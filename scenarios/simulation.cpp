@@ -18,6 +18,7 @@
 #include "scenarios/flight_metrics.hpp"
 #include "scenarios/flight_movie.hpp"
 #include "scenarios/flight_plots.hpp"
+#include "scenarios/flight_volume.hpp"
 
 namespace gyro::scenarios {
 
@@ -197,6 +198,8 @@ json fly(const FlightScenario& f, const RunOutput& out) {
   double frame_wall_max = 0.0;
   json frame_files = json::array();
   std::map<std::string, std::vector<double>> iso_levels;  // 3-D views: the level each frame used
+  VolumeSeries volumes(out.dir());
+  double next_volume = 0.0, volume_wall = 0.0;
 
   // One set of pictures of the flow as it is after this step, named by `label_t`.
   auto capture = [&](double label_t, const actuator::HubPose& rp, const actuator::HubPose& pp,
@@ -437,6 +440,17 @@ json fly(const FlightScenario& f, const RunOutput& out) {
       // and at the listed events
       while (next_frame < f.frames.times_s.size() && t + 0.5 * dt >= f.frames.times_s[next_frame])
         capture(f.frames.times_s[next_frame++], rpose, ppose, "");
+      // the whole flow for ParaView every volume_every_s
+      if (f.volume_every_s > 0 && t + 0.5 * dt >= next_volume) {
+        next_volume += f.volume_every_s;
+        const PictureAxes axes{cg_lat, dx, st.position_m.z()};
+        const Vec3 frame_v = f.frames.ground_velocity ? Vec3(st.velocity_m_s) : Vec3::Zero();
+        const double took = volumes.write(
+            t, read_volume(s, axes, units, frame_v, st.spin_rad_s[0] * radius, kFuselageMaterial),
+            {disc_outline(axes, rpose, radius), disc_outline(axes, ppose, ac.propeller.geometry.radius_m)});
+        volume_wall += took;
+        core::log_info("volume t = {:.2f} s: flow.pvd + 2 files in {:.2f} s", t, took);
+      }
       if (st.velocity_m_s.z() <= 0 && prev_vz > 0 && liftoff && !touchdown) fired.push_back("max_height");
       prev_vz = st.velocity_m_s.z();
       for (const std::string& name : fired)
@@ -582,6 +596,10 @@ json fly(const FlightScenario& f, const RunOutput& out) {
   sum["fuselage_loads"] = ac.fuselage_loads == FuselageLoads::Flow ? "flow" : "drag_area";
   sum["frames"] = frame_files;
   sum["frame_wall_time_max_s"] = frame_wall_max;
+  if (f.volume_every_s > 0) {
+    sum["volume_files"] = volumes.files();
+    sum["volume_wall_time_s"] = volume_wall;
+  }
   if (!iso_levels.empty()) sum["frame_iso_levels"] = iso_levels;
   if (next_frame < f.frames.times_s.size())
     core::log_info("{} frame time(s) from t = {} s on lie after the end of the flight: not drawn",

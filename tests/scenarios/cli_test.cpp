@@ -1,4 +1,6 @@
 // tests/scenarios/cli_test.cpp ↔ scenarios/main.cpp: the command line end to end.
+#include "support/cli.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -18,26 +20,9 @@ namespace fs = std::filesystem;
 namespace {
 const std::string kData = std::string(GYRO_SOURCE_DIR) + "/tests/scenarios/data/";
 
-struct Result {
-  int code;
-  std::string err;
-};
-/// Runs gyrosim with `args`; `env` ("NAME=value ") goes in front of the command.
-Result gyrosim(const std::string& args, const std::string& env = "") {
-  const fs::path log = fs::temp_directory_path() / ("gyrosim_cli_" + std::to_string(::getpid()) + ".log");
-  const std::string cmd =
-      env + std::string(GYROSIM_EXE) + " " + args + " 2> " + log.string() + " > /dev/null";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ss.str()};
-}
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("gyrosim_cli_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  return d;
-}
+using Result = gyro::test::CliResult;
+using gyro::test::fresh_dir;
+using gyro::test::gyrosim;
 
 /// Removes this process's gyrosim_cli_<pid>* logs and run folders after the tests, unless one failed
 /// (then they are kept to look at).
@@ -214,11 +199,11 @@ TEST(CliFlight, BadScenarioStopsBeforeTheFirstStep) {
 // end of the flight is reported, not drawn; history.png after the run; a wrong field name stops the run.
 TEST(CliFlight, FramesAndPlotsAreWritten) {
   const fs::path out = fresh_dir("flight_frames");
-  auto r = gyrosim(
-      "run " + kData + "tiny_flight.toml --set stop.time_s=0.3 --set 'outputs.frames=[0.1, 0.25, 5]' " +
-      "--set 'outputs.frame_fields=[\"speed\", \"cp\"]' --set 'outputs.frame_size_px=[320, 200]' " +
-      "--set 'outputs.frame_views=[\"speed\", \"cp\"]' --set outputs.frame_iso_levels.speed=0.5 " +
-      "--set 'outputs.frame_ranges.cp=[-0.1, 0.1]' --out " + out.string());
+  auto r =
+      gyrosim("run " + kData + "tiny_flight.toml --set stop.time_s=0.3 --set 'outputs.frames=[0.1, 0.25]' " +
+              "--set 'outputs.frame_fields=[\"speed\", \"cp\"]' --set 'outputs.frame_size_px=[320, 200]' " +
+              "--set 'outputs.frame_views=[\"speed\", \"cp\"]' --set outputs.frame_iso_levels.speed=0.5 " +
+              "--set 'outputs.frame_ranges.cp=[-0.1, 0.1]' --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"frames/speed_xz_t0.10.png", "frames/cp_xz_t0.10.png", "frames/speed_xz_t0.25.png",
                         "frames/cp_xz_t0.25.png", "frames/speed_3d_t0.10.png", "frames/cp_3d_t0.25.png"}) {
@@ -227,8 +212,6 @@ TEST(CliFlight, FramesAndPlotsAreWritten) {
     EXPECT_EQ(img.width, 320);
     EXPECT_EQ(img.height, 200);
   }
-  EXPECT_FALSE(fs::exists(out / "frames/speed_xz_t5.00.png"));
-  EXPECT_NE(r.err.find("after the end of the flight"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(out / "history.png"));
   std::ifstream in(out / "summary.json");
   const auto s = nlohmann::json::parse(in);
@@ -245,6 +228,15 @@ TEST(CliFlight, FramesAndPlotsAreWritten) {
   EXPECT_NE(r.err.find("apt-get install ffmpeg"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(out.string() + "_movie/frames/speed_xz_t0.20.png"));
   fs::remove_all(out.string() + "_movie");
+
+  // a frame time after the end of the run is refused before the first step
+  r = gyrosim("run " + kData +
+              "tiny_flight.toml --set stop.time_s=0.3 --set 'outputs.frames=[0.1, 5]' --out " + out.string() +
+              "_late");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("outputs.frames"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("after the end of the run"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out.string() + "_late/summary.json"));
 
   // a colour range must have min < max
   r = gyrosim("run " + kData + "tiny_flight.toml --set 'outputs.frame_ranges.cp=[0.1, -0.1]' --out " +
