@@ -56,6 +56,12 @@ class PropellerDrive {
   /// of a second, slower than the rotor-speed dynamics they act on, as real governors are.
   double pitch_gain_rad_s = 4.0, thrust_gain_rad_s = 0.5, throttle_gain_per_s = 20.0;
 
+  /// Checkpoints (core/archive.hpp): speed, pitch, throttle and engine torque.
+  template <class Ar>
+  void serialize(Ar& ar) {
+    ar(omega_, pitch_, throttle_, engine_torque_);
+  }
+
  private:
   EngineModel engine_;
   double omega_, pitch_, throttle_ = 1.0, engine_torque_ = 0.0;

@@ -11,6 +11,7 @@
 #include <omp.h>
 #include <sys/mman.h>
 
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -92,7 +93,35 @@ void for_each_index(B, Index count, F f) {
   }
 }
 
-/// Sum of f(n) over [0, count) in double precision.
+/// N sums over [0, count) on the host in a fixed order: thread t of T calls f(n, acc), which adds
+/// into double (&acc)[N], for its static chunk [count·t/T, count·(t+1)/T) in index order, and the
+/// partials are added in thread order after the parallel region. A given thread count therefore gives
+/// the same bits on every run (issue 9: determinism); OpenMP's reduction clause combines partials in
+/// the order the threads arrive, which with more than two threads changes the rounding from run to
+/// run. Another thread count cuts the chunks elsewhere and changes the last bits of the sums (only of
+/// the sums: the kernels are pointwise).
+template <int N, class F>
+std::array<double, N> host_ordered_sums(Index count, F f) {
+  constexpr int kMaxThreads = 256;
+  double partial[kMaxThreads][N] = {};
+  int used = 1;
+#pragma omp parallel num_threads(omp_get_max_threads() < kMaxThreads ? omp_get_max_threads() : kMaxThreads)
+  {
+    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
+#pragma omp single
+    used = threads;
+    double acc[N] = {};
+    const Index lo = count * t / threads, hi = count * (t + 1) / threads;
+    for (Index n = lo; n < hi; ++n) f(n, acc);
+    for (int c = 0; c < N; ++c) partial[t][c] = acc[c];
+  }
+  std::array<double, N> out{};
+  for (int t = 0; t < used; ++t)
+    for (int c = 0; c < N; ++c) out[c] += partial[t][c];
+  return out;
+}
+
+/// Sum of f(n) over [0, count) in double precision; on the host in a fixed order (host_ordered_sums).
 template <class B, class F>
 double reduce_sum(B, Index count, F f) {
   double s = 0.0;
@@ -101,8 +130,7 @@ double reduce_sum(B, Index count, F f) {
 #pragma omp target teams distribute parallel for reduction(+ : s) map(tofrom : s)
     for (Index n = 0; n < count; ++n) s += f(n);
   } else {
-#pragma omp parallel for schedule(static) reduction(+ : s)
-    for (Index n = 0; n < count; ++n) s += f(n);
+    s = host_ordered_sums<1>(count, [&f](Index n, double(&acc)[1]) { acc[0] += f(n); })[0];
   }
   return s;
 }
@@ -152,14 +180,12 @@ Sum6 reduce_sum6(B b, Index count, F f) {
     // loop into a 16-byte atomic compare-exchange that libgomp's nvptx runtime does not provide.
     for (int c = 0; c < 6; ++c) out.v[c] = reduce_sum(b, count, Sum6Component<F>{f, c});
   } else {
-    double a = 0, q = 0, c = 0, d = 0, e = 0, g = 0;
-#pragma omp parallel for schedule(static) reduction(+ : a, q, c, d, e, g)
-    for (Index n = 0; n < count; ++n) {
-      double o[6] = {0, 0, 0, 0, 0, 0};
+    const auto s = host_ordered_sums<6>(count, [&f](Index n, double(&acc)[6]) {
+      double o[6] = {0, 0, 0, 0, 0, 0};  // one cell's links summed first, then added
       f(n, o);
-      a += o[0], q += o[1], c += o[2], d += o[3], e += o[4], g += o[5];
-    }
-    out = Sum6{{a, q, c, d, e, g}};
+      for (int c = 0; c < 6; ++c) acc[c] += o[c];
+    });
+    for (int c = 0; c < 6; ++c) out.v[c] = s[c];
   }
   return out;
 }

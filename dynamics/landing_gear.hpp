@@ -65,6 +65,11 @@ class GearEventTracker {
  public:
   std::optional<GearEvent> update(double t_s, const BodyState& s, const GearLoads& l);
   const std::vector<GearEvent>& events() const { return events_; }
+  /// Checkpoints (core/archive.hpp): the contact history the next update compares against.
+  template <class Ar>
+  void serialize(Ar& ar) {
+    ar(was_on_ground_, last_t_, last_, events_);
+  }
 
  private:
   std::optional<bool> was_on_ground_;

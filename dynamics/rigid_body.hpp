@@ -36,6 +36,12 @@ struct BodyState {
   std::vector<double> spin_rad_s;  // rotor and propeller speeds
 };
 
+/// Checkpoints (core/archive.hpp).
+template <class Ar>
+void serialize(Ar& ar, BodyState& s) {
+  ar(s.position_m, s.velocity_m_s, s.attitude, s.omega_body_rad_s, s.spin_rad_s);
+}
+
 /// What acts on the aircraft at a state: force in world axes, moment about the c.g. in body axes, and
 /// the angular accelerations of the spinning parts (from their own torque balances).
 struct Loads {

@@ -745,6 +745,38 @@ std::vector<float> Solver<L, B>::populations_host() const {
   return host;
 }
 
+template <class L, class B>
+void Solver<L, B>::save_state(core::ArchiveOut& ar) const {
+  const std::array<int, 4> shape{grid_.nx, grid_.ny, grid_.nz, L::Q};
+  // (the open faces' state is not saved: the face pre-pass recomputes it from f before every step)
+  ar(shape, steps_, flags_host_, ground_, ground_layers_, ground_mass_, walls_, cfg_.u_inf, cfg_.rho_inf,
+     uniform_force_, forced_host_, forced_values_host_, populations_host());
+}
+
+template <class L, class B>
+void Solver<L, B>::load_state(core::ArchiveIn& ar) {
+  std::array<int, 4> shape{};
+  ar(shape);
+  if (shape != std::array<int, 4>{grid_.nx, grid_.ny, grid_.nz, L::Q})
+    throw ConfigError(fmt("{}: a lattice of {}×{}×{} D3Q{}, this run's is {}×{}×{} D3Q{}", ar.what(),
+                          shape[0], shape[1], shape[2], shape[3], grid_.nx, grid_.ny, grid_.nz, L::Q));
+  std::vector<Flag> flags;
+  std::vector<float> f;
+  ar(steps_, flags, ground_, ground_layers_, ground_mass_, walls_, cfg_.u_inf, cfg_.rho_inf, uniform_force_,
+     forced_host_, forced_values_host_, f);
+  if (flags.size() != flags_host_.size() || Index(f.size()) != f_.size())
+    throw ConfigError(ar.what() + ": the flags or populations do not fit this lattice");
+  flags_host_ = std::move(flags);
+  commit_geometry();  // the derived bits, lists and link fractions from the restored flags and ground
+  f_.copy_from_host(f.data(), f_.size());
+  forced_count_ = Index(forced_host_.size());
+  forced_cells_ = core::Buffer<Index, B>(forced_count_);
+  forced_values_ = core::Buffer<float, B>(3 * forced_count_);
+  forced_cells_.copy_from_host(forced_host_.data(), forced_count_);
+  forced_values_.copy_from_host(forced_values_host_.data(), 3 * forced_count_);
+  links_stale_ = true;
+}
+
 template class Solver<D3Q19, core::Host>;
 template class Solver<D3Q27, core::Host>;
 #if defined(GYRO_OFFLOAD)

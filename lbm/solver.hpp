@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/archive.hpp"
 #include "core/backend.hpp"
 #include "lbm/flags.hpp"
 #include "lbm/kernels.hpp"
@@ -138,6 +139,14 @@ class Solver {
   void check_health() const;
   std::size_t special_cell_count() const { return std::size_t(special_count_); }
   std::vector<float> populations_host() const;  // raw storage, for tests
+
+  // --- checkpoints (issue 9) --------------------------------------------------------------------
+  /// What a restart needs to go on bit-identically: populations, the flags (the ground's layers), the ground
+  /// plane and its mass budget, wall motions, far field, uniform force, the sparse force list and the step
+  /// count (its parity selects the streaming direction). Load into a solver built with the same configuration
+  /// and geometry calls; the extent is checked.
+  void save_state(core::ArchiveOut& ar) const;
+  void load_state(core::ArchiveIn& ar);
 
  private:
   template <class Fn>

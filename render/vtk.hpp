@@ -61,6 +61,11 @@ struct PvdEntry {
   int part = 0;
   std::string file;  // relative to the .pvd
 };
+/// Checkpoints (core/archive.hpp).
+template <class Ar>
+void serialize(Ar& ar, PvdEntry& e) {
+  ar(e.time_s, e.part, e.file);
+}
 void write_pvd(const std::filesystem::path& file, const std::vector<PvdEntry>& entries);
 
 }  // namespace gyro::render

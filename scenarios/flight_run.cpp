@@ -1,6 +1,7 @@
 #include "scenarios/flight_run.hpp"
 
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -18,19 +19,54 @@ namespace fs = std::filesystem;
 
 bool is_flight_scenario(const toml::table& scenario) { return scenario.contains("aircraft"); }
 
-json run_flight_file(toml::table scenario, const std::string& file, const fs::path& dir, bool overwrite) {
+namespace {
+/// The text after the first line (the comment that names the file the run was started with).
+std::string without_first_line(const std::string& text) {
+  const auto nl = text.find('\n');
+  return nl == std::string::npos ? std::string() : text.substr(nl + 1);
+}
+std::string file_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+}  // namespace
+
+json run_flight_file(toml::table scenario, const std::string& file, const fs::path& dir, bool overwrite,
+                     bool resume) {
   FlightScenario f = read_flight_scenario(scenario, file);  // everything checked before anything is written
-  RunOutput out(dir, overwrite, "summary.json");
-  core::set_log_file((dir / "log.txt").string());
-  core::log_info("gyrosim run {} -> {}", file, dir.string());
   std::ostringstream resolved, aircraft;
   resolved << "# resolved scenario: " << file << " with every default that was used\n" << scenario << "\n";
   aircraft << "# resolved aircraft: " << f.aircraft.file << " with every default that was used\n"
            << f.aircraft_table << "\n";
-  out.write_atomic("scenario.resolved.toml", resolved.str());
-  out.write_atomic("aircraft.resolved.toml", aircraft.str());
+  if (resume) {
+    if (overwrite)
+      throw core::ConfigError("--resume goes on with a run; --overwrite would start it afresh: give one");
+    if (!fs::is_directory(dir)) throw core::ConfigError("--resume " + dir.string() + ": no such folder");
+    if (fs::exists(dir / "summary.json"))
+      throw core::ConfigError("--resume " + dir.string() +
+                              ": the run there has finished (summary.json); nothing to resume");
+    // the same scenario and aircraft, defaults and --set options included: otherwise the state would be
+    // continued under other rules
+    for (const auto& [name, text] : {std::pair{"scenario.resolved.toml", resolved.str()},
+                                     std::pair{"aircraft.resolved.toml", aircraft.str()}})
+      if (without_first_line(file_text(dir / name)) != without_first_line(text))
+        throw core::ConfigError("--resume " + dir.string() + ": " + file +
+                                " with these --set options does not resolve to " + (dir / name).string() +
+                                ", the one the run was started with");
+  }
+  RunOutput out(dir, overwrite, resume ? "" : "summary.json");
+  core::set_log_file((dir / "log.txt").string());
+  core::log_info("gyrosim run {} -> {}{}", file, dir.string(), resume ? " (resumed)" : "");
+  if (!resume) {
+    out.write_atomic("scenario.resolved.toml", resolved.str());
+    out.write_atomic("aircraft.resolved.toml", aircraft.str());
+    std::error_code ec;  // checkpoints of an earlier attempt are not this run's
+    fs::remove_all(dir / "checkpoints", ec);
+  }
   try {
-    json sum = run_flight(f, out);
+    json sum = run_flight(f, out, resume);
     core::log_info(
         "ground run {} m, liftoff {} s at {} m/s, max height {:.2f} m; {:.1f} s wall, {:.1f} MLUPS",
         sum["ground_run_m"].is_null() ? "-" : core::fmt("{:.1f}", sum["ground_run_m"].get<double>()),
@@ -133,7 +169,19 @@ int run_sweep(const toml::table& scenario, const std::string& file, const std::v
     } else {
       core::log_info("sweep case {}/{} {}", c + 1, combos.size(), name);
       try {
-        results[c] = run_flight_file(overridden(combos[c]), file, case_dir, true);
+        // a case stopped part-way (the sweep was killed) goes on from its newest checkpoint
+        std::error_code ec;
+        const bool resumable =
+            fs::is_directory(case_dir / "checkpoints", ec) && !fs::is_empty(case_dir / "checkpoints", ec);
+        std::optional<json> resumed;
+        if (resumable) {
+          try {
+            resumed = run_flight_file(overridden(combos[c]), file, case_dir, false, true);
+          } catch (const core::ConfigError& e) {
+            core::log_info("warning: sweep case {} not resumed ({}); it starts afresh", name, e.what());
+          }
+        }
+        results[c] = resumed ? *resumed : run_flight_file(overridden(combos[c]), file, case_dir, true);
       } catch (const core::SimulationError& e) {
         std::ifstream in(case_dir / "summary.json");
         results[c] = in ? json::parse(in) : json{{"status", "failed"}, {"error", e.what()}};

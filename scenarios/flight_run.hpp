@@ -15,9 +15,10 @@ namespace gyro::scenarios {
 bool is_flight_scenario(const toml::table& scenario);
 
 /// Reads, checks and runs the flight in `dir` (created). Throws ConfigError before the first step on
-/// bad input, or when `dir` already holds a summary.json and overwrite is not set.
+/// bad input, or when `dir` already holds a summary.json and overwrite is not set. `resume`: go on
+/// from the newest checkpoint in `dir`, which must hold an unfinished run of the same resolved scenario.
 nlohmann::json run_flight_file(toml::table scenario, const std::string& file,
-                               const std::filesystem::path& dir, bool overwrite);
+                               const std::filesystem::path& dir, bool overwrite, bool resume = false);
 
 /// One varied key: values from `from` to `to` (inclusive) in steps of `step`.
 struct SweepAxis {

@@ -166,6 +166,7 @@ FlightScenario read_flight_scenario(toml::table& scenario, const std::string& fi
     f.history_interval_s = o.number("history_interval_s", 0.05, 1e-6, 1e3);
     f.plots = o.boolean("plots", true);
     f.volume_every_s = o.number("volume_every_s", 0.0, 0.0, 1e6);
+    f.checkpoint_every_s = o.number("checkpoint_every_s", 0.0, 0.0, 1e6);
     FrameSpec& fr = f.frames;
     fr.times_s = o.numbers("frames", {}, 0.0, 1e6);
     fr.at_events = o.strings("frames_at_events", {});

@@ -95,8 +95,9 @@ struct FlightScenario {
   StopRule stop;
   double history_interval_s = 0.05;
   FrameSpec frames;
-  double volume_every_s = 0;  // ParaView output interval (0: none)
-  bool plots = true;          // history.png at the end
+  double volume_every_s = 0;      // ParaView output interval (0: none)
+  double checkpoint_every_s = 0;  // simulated time between checkpoints (0: none)
+  bool plots = true;              // history.png at the end
   Vec3 wind_m_s = Vec3::Zero();
 };
 

@@ -30,6 +30,11 @@ class VolumeSeries {
   double write(double time_s, const FlowVolume& v, const std::vector<DiscOutline>& discs);
   /// The files written so far, relative to dir.
   std::vector<std::string> files() const;
+  /// Checkpoints (core/archive.hpp): the series so far.
+  template <class Ar>
+  void serialize(Ar& ar) {
+    ar(entries_);
+  }
 
  private:
   std::filesystem::path dir_;

@@ -28,14 +28,20 @@ namespace {
 using namespace gyro;
 
 int run_command(const std::string& file, const std::string& out_dir, const std::vector<std::string>& sets,
-                bool overwrite) {
+                bool overwrite, const std::string& resume_dir) {
   toml::table scenario = scenarios::load_toml(file);
   for (const auto& s : sets) scenarios::apply_override(scenario, s);
-  const std::string dir = out_dir.empty() ? "runs/" + std::filesystem::path(file).stem().string() : out_dir;
+  if (!resume_dir.empty() && !out_dir.empty() && out_dir != resume_dir)
+    throw core::ConfigError("--resume " + resume_dir + " continues the run in that folder; leave out --out " +
+                            out_dir);
+  const std::string dir = !resume_dir.empty() ? resume_dir
+                          : out_dir.empty()   ? "runs/" + std::filesystem::path(file).stem().string()
+                                              : out_dir;
   if (scenarios::is_flight_scenario(scenario)) {
-    const auto sum = scenarios::run_flight_file(scenario, file, dir, overwrite);
+    const auto sum = scenarios::run_flight_file(scenario, file, dir, overwrite, !resume_dir.empty());
     return sum.value("status", "") == "completed" ? 0 : 3;
   }
+  if (!resume_dir.empty()) throw core::ConfigError("--resume: only flight scenarios write checkpoints");
   if (!scenario.get("case"))
     throw core::ConfigError(
         file +
@@ -79,13 +85,17 @@ int main(int argc, char** argv) {
 
   auto* run =
       app.add_subcommand("run", "run a scenario file: a flight (names an aircraft) or a validation case");
-  std::string file, out_dir;
+  std::string file, out_dir, resume_dir;
   std::vector<std::string> sets;
   bool overwrite = false;
   run->add_option("file", file, "scenario file (TOML)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", out_dir, "output folder (default runs/<scenario name>)");
   run->add_option("--set", sets, "override a key: --set params.n=128 (repeatable)");
   run->add_flag("--overwrite", overwrite, "replace a finished result in the output folder");
+  run->add_option(
+      "--resume", resume_dir,
+      "go on from the newest checkpoint in this folder (a stopped run of the same scenario and --set "
+      "options; [outputs] checkpoint_every_s makes them)");
 
   auto* sweep = app.add_subcommand("sweep", "run a flight scenario over ranges of its keys (resumable)");
   std::string sweep_file, sweep_out;
@@ -132,7 +142,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (quiet) core::set_log_level(core::LogLevel::Quiet);
   try {
-    if (*run) return run_command(file, out_dir, sets, overwrite);
+    if (*run) return run_command(file, out_dir, sets, overwrite, resume_dir);
     if (*sweep) {
       toml::table scenario = scenarios::load_toml(sweep_file);
       for (const auto& s : sweep_sets) scenarios::apply_override(scenario, s);

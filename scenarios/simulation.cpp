@@ -1,5 +1,7 @@
 #include "scenarios/simulation.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,11 +11,13 @@
 #include <numbers>
 
 #include "actuator/lattice_rotor.hpp"
+#include "core/archive.hpp"
 #include "core/atmosphere.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/log.hpp"
 #include "lbm/bodies.hpp"
+#include "scenarios/flight_checkpoint.hpp"
 #include "scenarios/flight_frames.hpp"
 #include "scenarios/flight_metrics.hpp"
 #include "scenarios/flight_movie.hpp"
@@ -71,7 +75,7 @@ double gear_height_m(const Aircraft& a, const dynamics::BodyState& s) {
 }
 
 template <class L>
-json fly(const FlightScenario& f, const RunOutput& out) {
+json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
   const Aircraft& ac = f.aircraft;
   const DomainSpec& d = f.domain;
   const auto atm = core::isa(0.0);
@@ -177,9 +181,13 @@ json fly(const FlightScenario& f, const RunOutput& out) {
   std::optional<double> brake_override;
   json events = json::array();
 
-  std::ofstream history(out.dir() / "history.csv", std::ios::trunc);
-  if (!history) throw core::ConfigError("cannot write " + (out.dir() / "history.csv").string());
-  history << kHistoryHeader << "\n";
+  const std::filesystem::path history_file = out.dir() / "history.csv";
+  std::ofstream history;
+  if (!resume) {  // a resumed run cuts the history back to its checkpoint's length, below
+    history.open(history_file, std::ios::trunc);
+    if (!history) throw core::ConfigError("cannot write " + history_file.string());
+    history << kHistoryHeader << "\n";
+  }
 
   const auto t0 = Clock::now();
   core::Progress progress("flight", f.stop.time_s, double(s.grid().n_cells));
@@ -239,8 +247,70 @@ json fly(const FlightScenario& f, const RunOutput& out) {
   std::vector<FlightSample> trace;
   RotorEnergy energy;  // the rotor's energy account, cumulative (J)
 
+  // --- checkpoints (issue 9): one list of everything that changes during the flight, written and
+  // read by the same visitor; what is not in it is rebuilt from the scenario exactly as at the start
+  const std::string fingerprint =
+      core::fmt("{} {}x{}x{} dx {:.17g} dt {:.17g}", d.lattice, nx, ny, nz, dx, dt);
+  long n_start = 0;
+  double next_checkpoint = f.checkpoint_every_s;
+  std::uint64_t history_bytes = 0;
+  int threads = omp_get_max_threads();
+  auto state_fields = [&](auto& ar) {
+    constexpr bool reading = std::decay_t<decltype(ar)>::reading;
+    ar(threads, n_start, st, t, next_history, max_height, max_airspeed, accel, liftoff, touchdown,
+       liftoff_rotor_rpm, liftoff_airspeed, liftoffs, stop_reason, event_stop, rotor_rpm_trace, next_frame,
+       frame_wall_max, iso_levels, next_volume, volume_wall, prev_vz, failure_time, trace, energy,
+       engine_override, clutch_override, brake_override, ev_state, next_checkpoint, history_bytes);
+    for (json* j : {&events, &frame_files}) {  // as text: nlohmann writes doubles round-trip exact
+      std::string text = reading ? std::string() : j->dump();
+      ar(text);
+      if constexpr (reading) *j = json::parse(text);
+    }
+    for (Schedule* sc : {&live.rotor_pitch, &live.rotor_bank, &live.rotor_collective, &live.cyclic_cos,
+                         &live.cyclic_sin, &live.propeller_thrust, &live.propeller_rpm, &live.propeller_pitch,
+                         &live.throttle}) {  // events retarget them
+      auto points = sc->points();
+      ar(points);
+      if constexpr (reading) *sc = Schedule(std::move(points));
+    }
+    actuator::FlapState rotor_flap = rotor.state().flap, prop_flap = prop.state().flap;
+    ar(rotor_flap, prop_flap);  // the teeter solver starts from the last step's flapping
+    if constexpr (reading) rotor.set_flap(rotor_flap), prop.set_flap(prop_flap);
+    drive.serialize(ar);
+    tracker.serialize(ar);
+    volumes.serialize(ar);
+    if constexpr (reading)
+      s.load_state(ar);
+    else
+      s.save_state(ar);
+  };
+  if (resume) {
+    const LoadedCheckpoint ck = read_newest_checkpoint(out.dir(), fingerprint);
+    std::string payload = ck.payload;
+    core::ArchiveIn ar(payload, ck.file.string());
+    const int threads_now = threads;
+    state_fields(ar);
+    if (!ar.at_end())
+      throw core::ConfigError(ck.file.string() + ": bytes left over (another version of gyrosim)");
+    if (threads != threads_now)
+      core::log_info(
+          "warning: the checkpoint was written with {} threads, this run has {}: it goes on, but the "
+          "sums' last bits (and so the results') differ from an uninterrupted run",
+          threads, threads_now);
+    threads = threads_now;
+    std::error_code ec;
+    if (std::filesystem::file_size(history_file, ec) < history_bytes || ec)
+      throw core::ConfigError(history_file.string() + " is shorter than at the checkpoint " +
+                              ck.file.string() + ": it was changed or lost; start the run afresh");
+    std::filesystem::resize_file(history_file, history_bytes);
+    history.open(history_file, std::ios::app);
+    if (!history) throw core::ConfigError("cannot write " + history_file.string());
+    core::log_info("resumed from {} at t = {:.3f} s (step {})", ck.file.string(), t, s.step_count());
+  }
+
+  const long steps_at_start = s.step_count();
   try {
-    for (long n = 0;; ++n) {
+    for (long n = n_start;; ++n) {
       // controls at t (the schedules as events have retargeted them)
       const Controls& c = live;
       const double phi_r = c.rotor_pitch.at(t), bank = c.rotor_bank.at(t);
@@ -526,6 +596,19 @@ json fly(const FlightScenario& f, const RunOutput& out) {
         stop = true;
       }
       if (stop) break;
+      if (f.checkpoint_every_s > 0 && t + 0.5 * dt >= next_checkpoint) {
+        while (next_checkpoint <= t + 0.5 * dt) next_checkpoint += f.checkpoint_every_s;
+        history.flush();
+        history_bytes = std::uint64_t(history.tellp());
+        n_start = n + 1;
+        const auto w0 = Clock::now();
+        std::string payload;
+        core::ArchiveOut ar(payload, "checkpoint");
+        state_fields(ar);
+        const auto file = write_checkpoint(out.dir(), s.step_count(), fingerprint, payload);
+        core::log_info("checkpoint t = {:.3f} s: {} ({:.1f} MB, {:.2f} s)", t, file.filename().string(),
+                       payload.size() * 1e-6, std::chrono::duration<double>(Clock::now() - w0).count());
+      }
     }
   } catch (const core::SimulationError& e) {
     status = "failed";
@@ -584,7 +667,9 @@ json fly(const FlightScenario& f, const RunOutput& out) {
   for (const auto& [key, value] : metrics.items()) sum[key] = value;
   sum["wall_time_s"] = wall;
   sum["steps"] = s.step_count();
-  sum["mlups"] = wall > 0 ? double(s.grid().n_cells) * double(s.step_count()) / wall * 1e-6 : 0.0;
+  // (a resumed run: the steps of this process only, over its own wall time)
+  sum["mlups"] =
+      wall > 0 ? double(s.grid().n_cells) * double(s.step_count() - steps_at_start) / wall * 1e-6 : 0.0;
   sum["grid"] = {nx, ny, nz};
   sum["dx_m"] = dx;
   sum["dt_s"] = dt;
@@ -629,8 +714,8 @@ json fly(const FlightScenario& f, const RunOutput& out) {
 }
 }  // namespace
 
-json run_flight(const FlightScenario& f, const RunOutput& out) {
-  return f.domain.lattice == "D3Q27" ? fly<lbm::D3Q27>(f, out) : fly<lbm::D3Q19>(f, out);
+json run_flight(const FlightScenario& f, const RunOutput& out, bool resume) {
+  return f.domain.lattice == "D3Q27" ? fly<lbm::D3Q27>(f, out, resume) : fly<lbm::D3Q19>(f, out, resume);
 }
 
 }  // namespace gyro::scenarios

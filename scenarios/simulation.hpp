@@ -13,9 +13,11 @@
 
 namespace gyro::scenarios {
 
-/// Runs the flight, writing history.csv (as it goes), events.csv and summary.json into `out`.
-/// Returns the summary. A diverging flow still leaves its history and a summary that says so, then
-/// rethrows the core::SimulationError.
-nlohmann::json run_flight(const FlightScenario& f, const RunOutput& out);
+/// Runs the flight, writing history.csv (as it goes), events.csv and summary.json into `out`, and
+/// checkpoints every [outputs] checkpoint_every_s. Returns the summary. A diverging flow still leaves
+/// its history and a summary that says so, then rethrows the core::SimulationError. `resume`: go on
+/// from the newest checkpoint in `out` (the history is cut back to its length first); with the same
+/// build and thread count the run ends bit-identical to one never stopped.
+nlohmann::json run_flight(const FlightScenario& f, const RunOutput& out, bool resume = false);
 
 }  // namespace gyro::scenarios

@@ -23,7 +23,8 @@ endfunction()
 
 gyro_test(core_test unit core/units_test.cpp core/atmosphere_test.cpp core/backend_test.cpp core/frames_test.cpp)
 gyro_test(lbm_test unit lbm/lattice_test.cpp lbm/streaming_test.cpp lbm/boundary_test.cpp lbm/bodies_test.cpp
-          lbm/sampling_test.cpp lbm/watchdog_test.cpp lbm/forcing_test.cpp lbm/ground_test.cpp lbm/stl_test.cpp)
+          lbm/sampling_test.cpp lbm/watchdog_test.cpp lbm/forcing_test.cpp lbm/ground_test.cpp lbm/stl_test.cpp
+          lbm/checkpoint_test.cpp)
 gyro_test(actuator_test unit actuator/airfoil_test.cpp actuator/rotor_speed_test.cpp actuator/spreading_test.cpp
           actuator/propeller_test.cpp actuator/monitoring_test.cpp
           actuator/hub_pose_test.cpp actuator/lifting_surface_test.cpp)
@@ -34,7 +35,7 @@ gyro_test(dynamics_validation_test validation dynamics/rigid_body_test.cpp)
 gyro_test(render_test unit render/render_test.cpp render/vtk_test.cpp)
 gyro_test(scenarios_test unit scenarios/params_test.cpp scenarios/cli_test.cpp scenarios/flight_test.cpp
           scenarios/frames_test.cpp scenarios/metrics_test.cpp scenarios/tailplane_test.cpp
-          scenarios/volume_test.cpp)
+          scenarios/volume_test.cpp scenarios/reliability_test.cpp)
 target_compile_definitions(scenarios_test PRIVATE GYRO_TEST_BAD_TOML="${PROJECT_SOURCE_DIR}/tests/scenarios/data/bad.toml")
 target_compile_definitions(scenarios_test PRIVATE GYROSIM_EXE="$<TARGET_FILE:gyrosim>"
                                                   GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

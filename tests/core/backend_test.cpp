@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 using namespace gyro::core;
@@ -68,4 +69,46 @@ TYPED_TEST(BackendTest, ReductionsMatchClosedForms) {
   std::vector<float> host(n);
   b.copy_to_host(host.data(), n);
   EXPECT_EQ(host[500], float(500 % 97));
+}
+
+namespace {
+/// Terms spread over 30 orders of magnitude with both signs: every change of summation order changes
+/// the rounded sum.
+struct Wild {
+  double operator()(Index n) const {
+    const double m = std::sin(0.37 * double(n)) * std::pow(10.0, double(n % 31) - 15.0);
+    return n % 3 == 0 ? -m : m;
+  }
+};
+}  // namespace
+
+TEST(HostReductions, FixedOrderGivesTheSameBitsEveryRun) {
+  // issue 9 (determinism): the host sum is Σ_t (Σ_{n ∈ chunk t} f(n)), chunks [N t/T, N (t+1)/T) —
+  // rebuilt here serially, it must agree to the bit, on every repetition, for 1 to 5 threads
+  const Index n = 100003;
+  const int saved = omp_get_max_threads();
+  for (int threads = 1; threads <= 5; ++threads) {
+    omp_set_num_threads(threads);
+    double expect = 0;
+    for (int t = 0; t < threads; ++t) {
+      double part = 0;
+      for (Index m = n * t / threads; m < n * (t + 1) / threads; ++m) part += Wild{}(m);
+      expect += part;
+    }
+    for (int rep = 0; rep < 20; ++rep) {
+      const double s = reduce_sum(Host{}, n, Wild{});
+      ASSERT_EQ(s, expect) << threads << " threads, repetition " << rep;  // bit-identical
+    }
+    const Sum6 s6 = reduce_sum6(Host{}, n, [](Index m, double(&o)[6]) {
+      for (int c = 0; c < 6; ++c) o[c] += Wild{}(m + c);
+    });
+    double e0 = 0;
+    for (int t = 0; t < threads; ++t) {
+      double part = 0;
+      for (Index m = n * t / threads; m < n * (t + 1) / threads; ++m) part += Wild{}(m);
+      e0 += part;
+    }
+    EXPECT_EQ(s6.v[0], e0);
+  }
+  omp_set_num_threads(saved);
 }
