@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -135,8 +136,17 @@ void finish_table(PolarTable& t, bool symmetric, const std::string& path, int li
 }  // namespace
 
 AirfoilTable load_airfoil_table(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw core::ConfigError(path +
+                            (std::filesystem::exists(path, ec) ? ": not a regular file" : ": no such file") +
+                            " (an airfoil table was expected)");
   std::ifstream in(path);
   if (!in) throw core::ConfigError(path + ": cannot open airfoil table");
+  return parse_airfoil_table(in, path);
+}
+
+AirfoilTable parse_airfoil_table(std::istream& in, const std::string& path) {
   std::string name, line;
   bool symmetric = false;
   std::vector<PolarTable> tables;

@@ -1,6 +1,7 @@
 #pragma once
 /// actuator/airfoil.hpp — section aerodynamics: tabulated polars over 360° and the analytic polar
 /// (DESIGN.md §5). Angles are in radians at the interface; files hold degrees (docs/AIRFOILS.md).
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,6 +60,8 @@ class AirfoilTable final : public Polar {
 /// Read a table file (format in docs/AIRFOILS.md). Throws core::ConfigError naming the file, the line
 /// and what was expected.
 AirfoilTable load_airfoil_table(const std::string& path);
+/// The same from a stream; `path` names it in errors (the fuzz target's entry).
+AirfoilTable parse_airfoil_table(std::istream& in, const std::string& path);
 
 /// The analytic alternative: cl = a (α − α0) up to the stall angle where it reaches ±cl_max, drag
 /// δ0 + δ1 α_e + δ2 α_e² (α_e = α − α0). Past stall the section is a flat plate (Hoerner, Fluid-Dynamic

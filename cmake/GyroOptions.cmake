@@ -22,6 +22,12 @@ if(GYRO_SANITIZE)
   target_compile_options(gyro_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(gyro_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(GYRO_FUZZ)
+  # every library instrumented for coverage and checked by the sanitizers; the fuzz executables add
+  # libFuzzer's main (tests/CMakeLists.txt)
+  target_compile_options(gyro_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  target_link_options(gyro_options INTERFACE -fsanitize=address,undefined)
+endif()
 if(GYRO_OFFLOAD)
   # Offload compilers see the same source; GYRO_OFFLOAD switches the default backend to Device.
   target_compile_definitions(gyro_options INTERFACE GYRO_OFFLOAD=1)

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -63,9 +64,18 @@ std::vector<Triangle> read_ascii(const std::string& path, const std::string& tex
 }  // namespace
 
 std::vector<Triangle> load_stl(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw core::ConfigError(path +
+                            (std::filesystem::exists(path, ec) ? ": not a regular file" : ": no such file") +
+                            " (an STL file was expected)");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw core::ConfigError(path + ": cannot open the STL file");
-  std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  return parse_stl(bytes, path);
+}
+
+std::vector<Triangle> parse_stl(const std::string& bytes, const std::string& path) {
   std::vector<Triangle> tris;
   std::uint32_t n = 0;
   if (bytes.size() >= 84) std::memcpy(&n, bytes.data() + 80, 4);
@@ -80,6 +90,38 @@ std::vector<Triangle> load_stl(const std::string& path) {
   if (tris.size() < 4)
     throw core::ConfigError(
         core::fmt("{}: {} triangles; a closed surface needs at least 4", path, tris.size()));
+  // every triangle has an area and every edge joins exactly two triangles: the inside test counts
+  // crossings, which a hole or a sliver makes wrong
+  std::map<std::pair<std::array<double, 3>, std::array<double, 3>>, int> edges;
+  for (std::size_t m = 0; m < tris.size(); ++m) {
+    const auto& v = tris[m].v;
+    const std::array<double, 3> a{v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2]},
+        b{v[2][0] - v[0][0], v[2][1] - v[0][1], v[2][2] - v[0][2]};
+    const double cx = a[1] * b[2] - a[2] * b[1], cy = a[2] * b[0] - a[0] * b[2],
+                 cz = a[0] * b[1] - a[1] * b[0];
+    if (!(cx * cx + cy * cy + cz * cz > 0))
+      throw core::ConfigError(
+          core::fmt("{}: triangle {} is degenerate (zero area: two vertices coincide or all "
+                    "three are on a line)",
+                    path, m));
+    for (int e = 0; e < 3; ++e) {
+      const auto &p = v[std::size_t(e)], &q = v[std::size_t((e + 1) % 3)];
+      ++edges[p < q ? std::pair{p, q} : std::pair{q, p}];
+    }
+  }
+  std::size_t open = 0;
+  const std::pair<std::array<double, 3>, std::array<double, 3>>* first = nullptr;
+  for (const auto& [edge, count] : edges)
+    if (count != 2) {
+      if (!first) first = &edge;
+      ++open;
+    }
+  if (open > 0)
+    throw core::ConfigError(
+        core::fmt("{}: not a closed surface: {} edge(s) do not join exactly two triangles, "
+                  "one from ({}, {}, {}) to ({}, {}, {})",
+                  path, open, first->first[0], first->first[1], first->first[2], first->second[0],
+                  first->second[1], first->second[2]));
   return tris;
 }
 

@@ -16,6 +16,8 @@ struct Triangle {
 /// Reads an STL file; the format is told by the size (binary: 84 + 50 n bytes) or the leading "solid"
 /// keyword. Throws core::ConfigError naming the file and what is wrong.
 std::vector<Triangle> load_stl(const std::string& path);
+/// The same from the file's bytes; `path` names it in errors (the fuzz target's entry).
+std::vector<Triangle> parse_stl(const std::string& bytes, const std::string& path);
 
 class MeshInside {
  public:

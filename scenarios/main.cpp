@@ -139,7 +139,12 @@ int main(int argc, char** argv) {
 
   auto* cases = app.add_subcommand("cases", "list the validation cases");
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; a bad command line is bad input, exit 2 like any other
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   if (quiet) core::set_log_level(core::LogLevel::Quiet);
   try {
     if (*run) return run_command(file, out_dir, sets, overwrite, resume_dir);

@@ -60,6 +60,8 @@ std::string path_beside(const std::string& file, const std::string& path);
 
 /// Load a TOML file; parse errors become ConfigError with file:line:column.
 toml::table load_toml(const std::string& path);
+/// TOML text; `path` names it in errors (path:line:column: what).
+toml::table parse_toml(const std::string& text, const std::string& path);
 /// Apply "a.b.c=value" (value in TOML syntax; bare words are taken as strings) to a table.
 void apply_override(toml::table& root, const std::string& assignment);
 

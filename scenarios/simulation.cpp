@@ -578,6 +578,9 @@ json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
         for (const auto& [v, decimals] : row) line += core::fmt("{:.{}f},", v, decimals);
         line.back() = '\n';
         history << line;
+        if (!history)
+          throw core::ConfigError(
+              core::fmt("cannot write {} at t = {:.3f} s: the disk may be full", history_file.string(), t));
       }
       if (n % 50 == 0) progress.update(t, s.step_count());
 

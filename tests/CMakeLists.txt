@@ -48,3 +48,22 @@ target_compile_definitions(validation_slow_test PRIVATE GYRO_SOURCE_DIR="${PROJE
 gyro_test(takeoff_slow_test slow scenarios/takeoff_slow_test.cpp)
 target_compile_definitions(takeoff_slow_test PRIVATE GYROSIM_EXE="$<TARGET_FILE:gyrosim>"
                                                      GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Fuzz targets (issue 9): the scenario/aircraft TOML reader, the STL reader, the airfoil-table reader.
+# With GYRO_FUZZ (preset `fuzz`, tools/fuzz.sh) libFuzzer executables; otherwise each replays its
+# corpus (tests/fuzz/corpus/<target>, findings included) as a `unit` test, under the debug preset's
+# sanitizers in CI.
+foreach(target scenario stl airfoil)
+  if(GYRO_FUZZ)
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
+    add_test(NAME FuzzReplay.${target} COMMAND fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
+    set_tests_properties(FuzzReplay.${target} PROPERTIES LABELS unit)
+    add_dependencies(unit_tests fuzz_${target})
+  endif()
+  target_link_libraries(fuzz_${target} PRIVATE gyro_scenarios)
+  target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(fuzz_${target} PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

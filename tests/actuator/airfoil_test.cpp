@@ -90,7 +90,7 @@ TEST(AirfoilTable, InterpolatesInMach) {
 
 // Bad files stop with the file, the line and what was expected.
 TEST(AirfoilTable, BadInputNamesFileAndLine) {
-  EXPECT_NE(error_of("/nonexistent/foil.txt").find("cannot open"), std::string::npos);
+  EXPECT_NE(error_of("/nonexistent/foil.txt").find("no such file"), std::string::npos);
   const auto order = write_temp(
       "order.txt", "symmetric true\ntable reynolds 1e6 mach 0\n0 0 0.01\n5 0.5 0.01\n4 0.4 0.01\n");
   EXPECT_NE(error_of(order).find("order.txt:5: alpha must increase"), std::string::npos) << error_of(order);

@@ -118,3 +118,36 @@ TEST(Stl, BadFilesSayWhatIsWrong) {
   EXPECT_THROW(lbm::load_stl((f.string() + ".missing")), core::ConfigError);
   fs::remove(f);
 }
+
+// The bad-input list of issue 9: zero triangles, a degenerate one, a surface with a hole, a folder
+// passed as the file — each named with what is wrong.
+TEST(Stl, EmptyDegenerateAndOpenMeshesAreRefused) {
+  auto message = [](const std::vector<lbm::Triangle>& tris) {
+    const fs::path f = temp("case.stl");
+    write_ascii(f, tris);
+    std::string what = "accepted";
+    try {
+      (void)lbm::load_stl(f.string());
+    } catch (const core::ConfigError& e) {
+      what = e.what();
+    }
+    fs::remove(f);
+    return what;
+  };
+  EXPECT_NE(message({}).find("0 triangles"), std::string::npos) << message({});
+  auto cube_mesh = cube();
+  EXPECT_EQ(message(cube_mesh), "accepted");  // the closed cube itself passes
+  auto degenerate = cube_mesh;
+  degenerate[3].v[1] = degenerate[3].v[0];  // two vertices coincide
+  EXPECT_NE(message(degenerate).find("triangle 3 is degenerate"), std::string::npos) << message(degenerate);
+  auto holed = cube_mesh;
+  holed.erase(holed.begin() + 5);  // one face half open
+  const std::string open = message(holed);
+  EXPECT_NE(open.find("not a closed surface: 3 edge(s)"), std::string::npos) << open;
+  try {
+    (void)lbm::load_stl(fs::temp_directory_path().string());
+    ADD_FAILURE() << "a folder was read as an STL file";
+  } catch (const core::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+}

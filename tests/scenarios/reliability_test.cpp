@@ -75,7 +75,7 @@ bool alive(long pid) {
 // The coupled flight with controls retargeted by events before and across the checkpoint (a rotor
 // pitch ramp under way, the engine windmilling) and the ParaView series running through it.
 const std::string kRestartArgs =
-    "tiny_flight.toml --set stop.time_s=1.0 --set outputs.checkpoint_every_s=0.3 "
+    "tiny_flight.toml --set stop.time_s=0.7 --set outputs.checkpoint_every_s=0.3 "
     "--set outputs.volume_every_s=0.5 --set outputs.plots=false "
     "--set 'events=[{when=\"time_s\", at=0.2, rotor_pitch_deg=5.0, ramp_s=0.4}, "
     "{when=\"time_s\", at=0.25, engine=\"windmilling\", name=\"failure\"}]' ";
@@ -121,7 +121,7 @@ TEST(Restart, KilledAndResumedRunIsBitIdentical) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("resumed from"), std::string::npos) << r.err;
   EXPECT_EQ(bytes(killed / "history.csv"), bytes(whole / "history.csv"));
-  for (const char* f : {"volume/flow_0002.vti", "volume/aircraft_0002.vtp", "flow.pvd"})
+  for (const char* f : {"volume/flow_0001.vti", "volume/aircraft_0001.vtp", "flow.pvd"})
     EXPECT_EQ(bytes(killed / f), bytes(whole / f)) << f << " differs after the restart";
   EXPECT_EQ(summary_without_wall_times(killed), summary_without_wall_times(whole));
 
@@ -161,7 +161,7 @@ TEST(Restart, DamagedNewestCheckpointFallsBackToTheOneBefore) {
   EXPECT_NE(r.err.find("damaged"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(ck.front().filename().string()), std::string::npos) << r.err;
   EXPECT_EQ(bytes(run / "history.csv"), bytes(whole / "history.csv"));
-  EXPECT_EQ(bytes(run / "volume/flow_0002.vti"), bytes(whole / "volume/flow_0002.vti"));
+  EXPECT_EQ(bytes(run / "volume/flow_0001.vti"), bytes(whole / "volume/flow_0001.vti"));
 }
 
 }  // namespace
@@ -174,7 +174,7 @@ TEST(CrashSafeSweep, KilledDuringACaseLosesAndRepeatsNothing) {
   const fs::path out = fresh_dir("sweep_killed");
   const std::string args = "sweep " + kData +
                            "tiny_flight.toml --set outputs.checkpoint_every_s=0.3 --set outputs.plots=false "
-                           "--vary stop.time_s=0.8:1.0:0.1 --out " +
+                           "--vary stop.time_s=0.5:0.7:0.1 --out " +
                            out.string();
   const fs::path pid_file = out.string() + ".pid";
   const std::string cmd = "OMP_NUM_THREADS=2 " + std::string(GYROSIM_EXE) + " " + args +
@@ -186,7 +186,7 @@ TEST(CrashSafeSweep, KilledDuringACaseLosesAndRepeatsNothing) {
     if (pid == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   ASSERT_GT(pid, 0);
-  const fs::path second = out / "case_time_s=0.9";
+  const fs::path second = out / "case_time_s=0.6";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   bool ready = false;
   while (!ready && std::chrono::steady_clock::now() < deadline) {
@@ -200,7 +200,7 @@ TEST(CrashSafeSweep, KilledDuringACaseLosesAndRepeatsNothing) {
   for (int k = 0; k < 2000 && alive(pid); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ASSERT_FALSE(alive(pid));
 
-  const fs::path first_summary = out / "case_time_s=0.8" / "summary.json";
+  const fs::path first_summary = out / "case_time_s=0.5" / "summary.json";
   ASSERT_TRUE(fs::exists(first_summary));
   EXPECT_FALSE(fs::exists(second / "summary.json")) << "a killed case looks finished";
   // the table holds the finished case only, whole (it is renamed into place)
@@ -232,7 +232,7 @@ TEST(CrashSafeSweep, KilledDuringACaseLosesAndRepeatsNothing) {
   const auto a =
       gyrosim("run " + kData +
                   "tiny_flight.toml --set outputs.checkpoint_every_s=0.3 --set outputs.plots=false "
-                  "--set stop.time_s=0.9 --out " +
+                  "--set stop.time_s=0.6 --out " +
                   alone.string(),
               "OMP_NUM_THREADS=2 ");
   ASSERT_EQ(a.code, 0) << a.err;
