@@ -200,7 +200,11 @@ AirfoilTable parse_airfoil_table(std::istream& in, const std::string& path) {
   close_table();
   if (tables.empty()) throw core::ConfigError(path + ": no 'table' in the file");
   if (name.empty()) name = path;
-  return AirfoilTable(name, std::move(tables));
+  try {
+    return AirfoilTable(name, std::move(tables));
+  } catch (const core::ConfigError& e) {  // the table's own checks know no file: name it
+    throw core::ConfigError(path + ": " + e.what());
+  }
 }
 
 AnalyticPolar::AnalyticPolar(AnalyticPolarParams p, std::string name) : p_(p), name_(std::move(name)) {

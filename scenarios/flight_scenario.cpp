@@ -99,7 +99,8 @@ Event read_event(ParamReader& e) {
 
 Aircraft read_named_aircraft(ParamReader& top, const std::string& file, toml::table& aircraft_table) {
   const std::string aircraft_file = path_beside(file, top.text("aircraft", ""));
-  if (!std::filesystem::is_regular_file(aircraft_file))
+  std::error_code ec;  // (a name too long for the file system is an error code here, not an exception)
+  if (!std::filesystem::is_regular_file(aircraft_file, ec))
     top.reject("aircraft",
                "names " + aircraft_file + ", which is not a file (paths are relative to " + file + ")");
   aircraft_table = load_toml(aircraft_file);

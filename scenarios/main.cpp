@@ -238,6 +238,9 @@ int main(int argc, char** argv) {
   } catch (const core::SimulationError& e) {
     std::fprintf(stderr, "gyrosim: simulation stopped: %s\n", e.what());
     return 3;
+  } catch (const std::exception& e) {  // a message, never a crash; 4 says it is gyrosim's fault
+    std::fprintf(stderr, "gyrosim: internal error (please report it with the input): %s\n", e.what());
+    return 4;
   }
   return 0;
 }

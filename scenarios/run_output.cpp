@@ -9,10 +9,10 @@ namespace gyro::scenarios {
 namespace fs = std::filesystem;
 
 RunOutput::RunOutput(fs::path dir, bool overwrite, const std::string& marker) : dir_(std::move(dir)) {
-  if (!marker.empty() && fs::exists(dir_ / marker) && !overwrite)
+  std::error_code ec;
+  if (!marker.empty() && fs::exists(dir_ / marker, ec) && !overwrite)
     throw core::ConfigError("output folder " + dir_.string() + " already holds a " + marker +
                             "; choose another --out or pass --overwrite");
-  std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) throw core::ConfigError("cannot create output folder " + dir_.string() + ": " + ec.message());
   if (overwrite && !marker.empty()) fs::remove(dir_ / marker, ec);
