@@ -163,8 +163,14 @@ TEST(VolumeOutput, AircraftFrameVelocityIsMinusV) {
 }
 
 TEST(VolumeOutput, AFullDiskStopsTheRunWithAMessage) {
+#if defined(GYRO_OFFLOAD)
+  // libomptarget writes its device image to a temporary file at start-up, which the shell's file-size
+  // limit breaks (SIGBUS before main); the in-process limit of VtkErrors.ADiskThatFillsUp… covers the
+  // writer in this build
+  GTEST_SKIP() << "the file-size limit stops libomptarget's start-up in the offload build";
+#endif
   // the same RLIMIT_FSIZE trick as the render tests, through the shell: every file is limited to
-  // 64 KiB, which the first .vti (≈ 1.2 MB) exceeds
+  // 64 KiB, which the first .vti (≈ 120 kB) exceeds
   const fs::path out = fresh_dir("volume_full");
   const auto r = gyrosim(kRun + "--out " + out.string(), "ulimit -f 64; trap '' XFSZ; ");
   EXPECT_NE(r.code, 0);
