@@ -72,6 +72,33 @@ bool alive(long pid) {
   return close != std::string::npos && close + 2 < text.size() && text[close + 2] != 'Z';
 }
 
+/// Starts gyrosim with `args` in the background (2 threads) and kills it with SIGKILL as soon as
+/// `run_dir`/checkpoints holds a checkpoint. Returns what went wrong, or "" when it was killed.
+std::string kill_at_first_checkpoint(const std::string& args, const fs::path& run_dir, int timeout_s) {
+  const fs::path pid_file = fresh_dir(run_dir.filename().string() + ".pid");  // beside the runs, in /tmp
+  const std::string cmd = "OMP_NUM_THREADS=2 " + std::string(GYROSIM_EXE) + " " + args +
+                          " > /dev/null 2>&1 & echo $! > " + pid_file.string();
+  if (std::system(cmd.c_str()) != 0) return "could not start: " + cmd;
+  long pid = 0;
+  for (int k = 0; k < 500 && pid == 0; ++k) {
+    std::ifstream(pid_file) >> pid;
+    if (pid == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (pid <= 0) return "no process id in " + pid_file.string();
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
+  bool ready = false;
+  while (!ready && std::chrono::steady_clock::now() < deadline) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(run_dir / "checkpoints", ec))
+      ready |= e.path().extension() == ".ckpt";
+    if (!ready) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (!ready) return "no checkpoint in " + run_dir.string() + " within " + std::to_string(timeout_s) + " s";
+  ::kill(pid_t(pid), SIGKILL);
+  for (int k = 0; k < 2000 && alive(pid); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  return alive(pid) ? "SIGKILL did not stop process " + std::to_string(pid) : "";
+}
+
 // The coupled flight with controls retargeted by events before and across the checkpoint (a rotor
 // pitch ramp under way, the engine windmilling) and the ParaView series running through it.
 const std::string kRestartArgs =
@@ -86,28 +113,9 @@ TEST(Restart, KilledAndResumedRunIsBitIdentical) {
   ASSERT_EQ(r.code, 0) << r.err;
 
   // the same run in the background, killed with SIGKILL as soon as its first checkpoint is in place
-  const fs::path pid_file = killed.string() + ".pid";
-  const std::string cmd = "OMP_NUM_THREADS=2 " + std::string(GYROSIM_EXE) + " run " + kData + kRestartArgs +
-                          "--out " + killed.string() + " > /dev/null 2>&1 & echo $! > " + pid_file.string();
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  long pid = 0;
-  for (int k = 0; k < 500 && pid == 0; ++k) {
-    std::ifstream(pid_file) >> pid;
-    if (pid == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ASSERT_GT(pid, 0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  bool have_checkpoint = false;
-  while (!have_checkpoint && std::chrono::steady_clock::now() < deadline) {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(killed / "checkpoints", ec))
-      have_checkpoint |= e.path().extension() == ".ckpt";
-    if (!have_checkpoint) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  ASSERT_TRUE(have_checkpoint) << "no checkpoint within 60 s";
-  ::kill(pid_t(pid), SIGKILL);
-  for (int k = 0; k < 2000 && alive(pid); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  ASSERT_FALSE(alive(pid)) << "SIGKILL did not stop process " << pid;
+  const std::string failed =
+      kill_at_first_checkpoint("run " + kData + kRestartArgs + "--out " + killed.string(), killed, 60);
+  ASSERT_TRUE(failed.empty()) << failed;
   ASSERT_FALSE(fs::exists(killed / "summary.json")) << "the run finished before it was killed";
 
   // a changed scenario, or --overwrite with --resume, is refused and leaves the folder as it is
@@ -176,29 +184,9 @@ TEST(CrashSafeSweep, KilledDuringACaseLosesAndRepeatsNothing) {
                            "tiny_flight.toml --set outputs.checkpoint_every_s=0.3 --set outputs.plots=false "
                            "--vary stop.time_s=0.5:0.7:0.1 --out " +
                            out.string();
-  const fs::path pid_file = out.string() + ".pid";
-  const std::string cmd = "OMP_NUM_THREADS=2 " + std::string(GYROSIM_EXE) + " " + args +
-                          " > /dev/null 2>&1 & echo $! > " + pid_file.string();
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  long pid = 0;
-  for (int k = 0; k < 500 && pid == 0; ++k) {
-    std::ifstream(pid_file) >> pid;
-    if (pid == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ASSERT_GT(pid, 0);
   const fs::path second = out / "case_time_s=0.6";
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  bool ready = false;
-  while (!ready && std::chrono::steady_clock::now() < deadline) {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(second / "checkpoints", ec))
-      ready |= e.path().extension() == ".ckpt";
-    if (!ready) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  ASSERT_TRUE(ready) << "the second case wrote no checkpoint within 120 s";
-  ::kill(pid_t(pid), SIGKILL);
-  for (int k = 0; k < 2000 && alive(pid); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  ASSERT_FALSE(alive(pid));
+  const std::string failed = kill_at_first_checkpoint(args, second, 120);
+  ASSERT_TRUE(failed.empty()) << failed;
 
   const fs::path first_summary = out / "case_time_s=0.5" / "summary.json";
   ASSERT_TRUE(fs::exists(first_summary));
