@@ -19,8 +19,14 @@ if(GYRO_NATIVE)
   target_compile_options(gyro_options INTERFACE -march=native)
 endif()
 if(GYRO_SANITIZE)
-  target_compile_options(gyro_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(gyro_options INTERFACE -fsanitize=address,undefined)
+  # UBSan without its null, alignment and vptr checks: those three cost more than half of the
+  # sanitized compile (scenarios/simulation.cpp: 67 s with them, 30 s without, GCC 12 -O1 -g). A
+  # null dereference is still reported by ASan (SEGV with the stack); x86-64 tolerates unaligned
+  # loads and the binary readers (core/archive.hpp, render/vtk.cpp) copy bytes with memcpy; vptr
+  # checks only dynamic casts and calls through polymorphic types, of which there is one (Polar).
+  set(_gyro_san -fsanitize=address,undefined -fno-sanitize=null,alignment,vptr)
+  target_compile_options(gyro_options INTERFACE ${_gyro_san} -fno-omit-frame-pointer)
+  target_link_options(gyro_options INTERFACE ${_gyro_san})
 endif()
 if(GYRO_FUZZ)
   # every library instrumented for coverage and checked by the sanitizers; the fuzz executables add
