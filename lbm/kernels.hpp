@@ -2,10 +2,11 @@
 /// lbm/kernels.hpp — the per-cell kernels of one LBM step, as trivially copyable functors that the
 /// core backend launches (AMReX/Oceananigans habit). No virtual calls, exceptions or containers.
 ///
-///   BulkStep     cells whose flag byte is 0, every row but its two x ends: y/z wrap is resolved once
-///                per row, x neighbours are n ± 1, so the host backend vectorizes it with contiguous loads;
+///   BulkStep     cells whose flag byte is 0 or only the sponge bit, every row but its two x ends: y/z
+///                wrap is resolved once per row, x neighbours are n ± 1, so the host backend vectorizes
+///                it with contiguous loads;
 ///   SpecialStep  the sparse list of every other non-solid cell (x ends of the rows, bounce-back links,
-///                open far-field faces, sponge, sparse forces);
+///                open far-field faces, sparse forces; the sponge too where a cell is also one of these);
 ///   FacePrepass  macroscopic state next to each open face, read before the step (zero-gradient and
 ///                density extrapolation);
 ///   read_cell    pre-collision populations of any cell (sampling, diagnostics), walls included;
@@ -62,6 +63,19 @@ struct Sponge {
   float strength = 0.0f;  // relaxation towards feq(ρ∞, u∞) at the face, ramped quadratically to 0
   bool inflow = false;    // also in front of Inflow faces
 };
+
+/// The sponge as the bulk kernel applies it. Every sponge cell relaxes towards the same populations,
+/// feq(ρ∞, u∞), so they are computed once per step; the rate follows from the cell's distance to the
+/// nearest face that absorbs in this step (a face that does not is pushed `skip` cells away).
+template <class L>
+struct BulkSponge {
+  int thickness = 1;
+  float strength = 0.0f;
+  int skip[6] = {0, 0, 0, 0, 0, 0};
+  float feq[L::Q] = {};
+};
+
+inline int min_of(int a, int b) { return a < b ? a : b; }
 
 /// Sorted sparse force list: cell indices and force density (3 floats each), lattice units.
 struct SparseForces {
@@ -155,12 +169,15 @@ inline void macroscopic(const float (&fs)[L::Q], const float* force, float& rho,
 /// Every cell of the box is loaded and collided; cells with any flag bit set (solid or special) are
 /// not stored (masked stores), and SpecialStep updates them. Loading their slots is harmless: in
 /// esoteric pull no other cell touches them in this step.
-template <class L, class Op, bool Les, bool Odd, bool Force>
+/// With Absorb, cells whose only flag is the sponge bit are relaxed here after the collision, as
+/// SpecialStep relaxes them (same rate, same populations): branch-free, sigma = 0 outside the layer.
+template <class L, class Op, bool Les, bool Odd, bool Force, bool Absorb = false>
 struct BulkStep {
   float* f;
   const Flag* flags;
   Grid g;
   CollisionParams p;
+  BulkSponge<L> sponge;
 
   GYRO_INLINE void operator()(int i, int j, int k) const {
     const Index N = g.n_cells;
@@ -180,7 +197,22 @@ struct BulkStep {
       fs[q + 1] = f[nb_slot<Odd>(q) * N + np];
     }
     collide<L, Op, Les, Force>(fs, p, p.force[0], p.force[1], p.force[2]);
-    if (flags[n] == 0) {  // becomes masked stores: a skipped cell's slots stay as they are
+    const Flag fl = flags[n];
+    if constexpr (Absorb) {
+      // distance to the nearest absorbing face, capped at the thickness (written out: a local
+      // array of the six distances keeps GCC 12 from vectorizing the loop)
+      int d = sponge.thickness;
+      d = min_of(d, i + sponge.skip[0]), d = min_of(d, g.nx - 1 - i + sponge.skip[1]);
+      d = min_of(d, j + sponge.skip[2]), d = min_of(d, g.ny - 1 - j + sponge.skip[3]);
+      d = min_of(d, k + sponge.skip[4]), d = min_of(d, g.nz - 1 - k + sponge.skip[5]);
+      const float r = float(sponge.thickness - d) / float(sponge.thickness);
+      // a product, not a conditional: GCC does not if-convert (speculate) float arithmetic under
+      // -ftrapping-math, and the branch would keep the loop from vectorizing
+      const float sigma = sponge.strength * r * r * float((fl & kSponge) != 0);
+      GYRO_UNROLL
+      for (int q = 0; q < L::Q; ++q) fs[q] += sigma * (sponge.feq[q] - fs[q]);
+    }
+    if ((fl & Flag(~kSponge)) == 0) {  // becomes masked stores: a skipped cell's slots stay as they are
       f[n] = fs[0];
       GYRO_UNROLL
       for (int q = 1; q < L::Q; q += 2) {

@@ -120,6 +120,22 @@ Sponge Solver<L, B>::sponge() const {
 }
 
 template <class L, class B>
+BulkSponge<L> Solver<L, B>::bulk_sponge(const OpenFaces& open) const {
+  // the faces SpecialStep::distance_to_open_face counts, with this step's inflow/outflow choice
+  BulkSponge<L> b;
+  b.thickness = std::max(cfg_.sponge_cells, 1);
+  b.strength = float(cfg_.sponge_strength);
+  const Index beyond = std::max({grid_.nx, grid_.ny, grid_.nz}) + b.thickness;
+  for (int a = 0; a < 6; ++a) {
+    const bool absorbs = open.kind[a] == int(FaceKind::Outflow) ||
+                         (cfg_.sponge_inflow && open.kind[a] == int(FaceKind::Inflow));
+    b.skip[a] = absorbs ? 0 : int(beyond);
+  }
+  equilibrium<L>(open.rho_inf - 1.0f, open.u_inf[0], open.u_inf[1], open.u_inf[2], b.feq);
+  return b;
+}
+
+template <class L, class B>
 WallLinks Solver<L, B>::links() const {
   if (links_stale_) {
     // the links are a cache of the state: recompute what comes back from the walls (LinkPrepass)
@@ -523,10 +539,15 @@ void Solver<L, B>::step() {
   dispatch(odd, [&]<class Op, bool Les, bool Odd>() {
     // every row, without its two end cells (they wrap in x and take the special path)
     const core::Box3 box{{g.nx > 1 ? 1 : 0, 0, 0}, {g.nx > 1 ? g.nx - 1 : 1, g.ny, g.nz}};
-    if (has_force)
-      core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, true>{f, flags, g, p});
+    // with a sponge the bulk relaxes the plain sponge cells; it takes the forced variant then (with
+    // no force its terms are additions of zero), which keeps the number of kernels down
+    if (cfg_.sponge_cells > 0)
+      core::for_each_cell(backend, box,
+                          BulkStep<L, Op, Les, Odd, true, true>{f, flags, g, p, bulk_sponge(open)});
+    else if (has_force)
+      core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, true>{f, flags, g, p, {}});
     else
-      core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, false>{f, flags, g, p});
+      core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, false>{f, flags, g, p, {}});
     core::for_each_index(backend, n_special,
                          SpecialStep<L, Op, Les, Odd>{f, flags, special, false, g, p, wl, open, sp, sparse});
     core::for_each_index(backend, n_forced,

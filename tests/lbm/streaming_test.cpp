@@ -78,6 +78,44 @@ TYPED_TEST(StepTest, BulkAndGeneralPathsAgree) {
   EXPECT_LT(worst, 1e-6);
 }
 
+// The sponge: its plain cells (no other flag bit) are relaxed by the bulk kernel since 2026-12-13.
+// The same case run normally and with every cell through the general path must agree to float
+// round-off, with the far field choosing inflow and outflow faces from u∞ (three faces absorb
+// without `sponge_inflow`, all six with it), an accelerating frame, and a sponge strong enough to
+// matter (checked against the same case without it). The plain sponge cells take no special-list
+// entry: the list is as long as without a sponge.
+TYPED_TEST(StepTest, SpongeInTheBulkMatchesTheGeneralPath) {
+  using L = typename TypeParam::Lattice;
+  for (bool inflow : {false, true}) {
+    SolverConfig c = this->config({14, 12, 11});
+    c.faces.fill(FaceKind::FarField);
+    c.u_inf = {0.04, -0.01, 0.02};
+    c.sponge_cells = 3;
+    c.sponge_strength = 0.2;
+    c.sponge_inflow = inflow;
+    SolverConfig plain = c;
+    plain.sponge_cells = 0;
+    Solver<L> a(c), b(c), none(plain);
+    EXPECT_EQ(a.special_cell_count(), none.special_cell_count());
+    std::vector<core::Index> all;
+    for (core::Index n = 0; n < b.grid().n_cells; ++n) all.push_back(n);
+    b.set_sparse_forces(all, std::vector<std::array<float, 3>>(all.size(), {0.f, 0.f, 0.f}));
+    for (auto* s : {&a, &b, &none}) {
+      s->initialize(test::random_field(0.05, 3));
+      s->set_uniform_force({2e-6, 0, -1e-6});
+      s->run(21);
+    }
+    const auto fa = a.populations_host(), fb = b.populations_host(), fn = none.populations_host();
+    double worst = 0, effect = 0;
+    for (std::size_t q = 0; q < fa.size(); ++q) {
+      worst = std::max(worst, double(std::abs(fa[q] - fb[q])));
+      effect = std::max(effect, double(std::abs(fa[q] - fn[q])));
+    }
+    EXPECT_LT(worst, 1e-6) << "sponge_inflow " << inflow;
+    EXPECT_GT(effect, 1e-3) << "sponge_inflow " << inflow;
+  }
+}
+
 #if defined(GYRO_OFFLOAD)
 // Host and device agree (waLBerla-style equivalence test): the same case with walls, a moving
 // body, open faces, sponge, LES, uniform and sparse forces, through the host backend and the offload
