@@ -169,9 +169,12 @@ inline void macroscopic(const float (&fs)[L::Q], const float* force, float& rho,
 /// Every cell of the box is loaded and collided; cells with any flag bit set (solid or special) are
 /// not stored (masked stores), and SpecialStep updates them. Loading their slots is harmless: in
 /// esoteric pull no other cell touches them in this step.
-/// With Absorb, cells whose only flag is the sponge bit are relaxed here after the collision, as
-/// SpecialStep relaxes them (same rate, same populations): branch-free, sigma = 0 outside the layer.
-template <class L, class Op, bool Les, bool Odd, bool Force, bool Absorb = false>
+/// Two variants, to keep the number of kernels (and solver.cpp's compile time) down: the lean one
+/// for a case with no uniform force and no sponge, and the one the flights take (Force), with the
+/// uniform force and the sponge: cells whose only flag is the sponge bit are relaxed here after the
+/// collision, as SpecialStep relaxes them (same rate, same populations), branch-free, sigma = 0
+/// outside the layer (or everywhere, with no sponge: it costs a few per cent of the step).
+template <class L, class Op, bool Les, bool Odd, bool Force>
 struct BulkStep {
   float* f;
   const Flag* flags;
@@ -198,7 +201,7 @@ struct BulkStep {
     }
     collide<L, Op, Les, Force>(fs, p, p.force[0], p.force[1], p.force[2]);
     const Flag fl = flags[n];
-    if constexpr (Absorb) {
+    if constexpr (Force) {
       // distance to the nearest absorbing face, capped at the thickness (written out: a local
       // array of the six distances keeps GCC 12 from vectorizing the loop)
       int d = sponge.thickness;

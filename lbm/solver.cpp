@@ -124,7 +124,7 @@ BulkSponge<L> Solver<L, B>::bulk_sponge(const OpenFaces& open) const {
   // the faces SpecialStep::distance_to_open_face counts, with this step's inflow/outflow choice
   BulkSponge<L> b;
   b.thickness = std::max(cfg_.sponge_cells, 1);
-  b.strength = float(cfg_.sponge_strength);
+  b.strength = cfg_.sponge_cells > 0 ? float(cfg_.sponge_strength) : 0.0f;
   const Index beyond = std::max({grid_.nx, grid_.ny, grid_.nz}) + b.thickness;
   for (int a = 0; a < 6; ++a) {
     const bool absorbs = open.kind[a] == int(FaceKind::Outflow) ||
@@ -539,13 +539,9 @@ void Solver<L, B>::step() {
   dispatch(odd, [&]<class Op, bool Les, bool Odd>() {
     // every row, without its two end cells (they wrap in x and take the special path)
     const core::Box3 box{{g.nx > 1 ? 1 : 0, 0, 0}, {g.nx > 1 ? g.nx - 1 : 1, g.ny, g.nz}};
-    // with a sponge the bulk relaxes the plain sponge cells; it takes the forced variant then (with
-    // no force its terms are additions of zero), which keeps the number of kernels down
-    if (cfg_.sponge_cells > 0)
-      core::for_each_cell(backend, box,
-                          BulkStep<L, Op, Les, Odd, true, true>{f, flags, g, p, bulk_sponge(open)});
-    else if (has_force)
-      core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, true>{f, flags, g, p, {}});
+    // the forced variant also relaxes the plain sponge cells (with no force its terms add zero)
+    if (has_force || cfg_.sponge_cells > 0)
+      core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, true>{f, flags, g, p, bulk_sponge(open)});
     else
       core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, false>{f, flags, g, p, {}});
     core::for_each_index(backend, n_special,
