@@ -169,7 +169,7 @@ inline void macroscopic(const float (&fs)[L::Q], const float* force, float& rho,
 /// Every cell of the box is loaded and collided; cells with any flag bit set (solid or special) are
 /// not stored (masked stores), and SpecialStep updates them. Loading their slots is harmless: in
 /// esoteric pull no other cell touches them in this step.
-/// Two variants, to keep the number of kernels (and solver.cpp's compile time) down: the lean one
+/// Two variants, to keep the number of kernels (and the solver's compile time) down: the lean one
 /// for a case with no uniform force and no sponge, and the one the flights take (Force), with the
 /// uniform force and the sponge: cells whose only flag is the sponge bit are relaxed here after the
 /// collision, as SpecialStep relaxes them (same rate, same populations), branch-free, sigma = 0
