@@ -55,27 +55,33 @@ struct OpenFaces {
   }
 };
 
-/// Absorbing layer in front of the Outflow faces: it damps what leaves so that it does not reflect.
-/// With `inflow`, also in front of the Inflow faces, where it damps the checkerboard that the face's
-/// equilibrium populations (no non-equilibrium part) excite at τ near ½.
-struct Sponge {
-  int thickness = 0;      // cells from an Outflow face (and an Inflow face with `inflow`)
-  float strength = 0.0f;  // relaxation towards feq(ρ∞, u∞) at the face, ramped quadratically to 0
-  bool inflow = false;    // also in front of Inflow faces
-};
+inline int min_of(int a, int b) { return a < b ? a : b; }
 
-/// The sponge as the bulk kernel applies it. Every sponge cell relaxes towards the same populations,
-/// feq(ρ∞, u∞), so they are computed once per step; the rate follows from the cell's distance to the
-/// nearest face that absorbs in this step (a face that does not is pushed `skip` cells away).
+/// Absorbing layer in front of the Outflow faces: it damps what leaves so that it does not reflect.
+/// With `sponge_inflow`, also in front of the Inflow faces, where it damps the checkerboard that the
+/// face's equilibrium populations (no non-equilibrium part) excite at τ near ½. Every sponge cell
+/// relaxes towards the same populations, feq(ρ∞, u∞), computed once per step; the rate, ramped
+/// quadratically from `strength` at the face to 0, follows from the cell's distance to the nearest
+/// face that absorbs in this step (one that does not is pushed `skip` cells away). Both the bulk and
+/// the special-cell kernels take it from here.
 template <class L>
-struct BulkSponge {
+struct Sponge {
   int thickness = 1;
   float strength = 0.0f;
   int skip[6] = {0, 0, 0, 0, 0, 0};
   float feq[L::Q] = {};
-};
 
-inline int min_of(int a, int b) { return a < b ? a : b; }
+  /// Relaxation rate at cell (i, j, k), 0 beyond the layer (the six minima are written out: a local
+  /// array of the distances keeps GCC 12 from vectorizing the bulk loop).
+  float rate(const Grid& g, int i, int j, int k) const {
+    int d = thickness;
+    d = min_of(d, i + skip[0]), d = min_of(d, g.nx - 1 - i + skip[1]);
+    d = min_of(d, j + skip[2]), d = min_of(d, g.ny - 1 - j + skip[3]);
+    d = min_of(d, k + skip[4]), d = min_of(d, g.nz - 1 - k + skip[5]);
+    const float r = float(thickness - d) / float(thickness);
+    return strength * r * r;
+  }
+};
 
 /// Sorted sparse force list: cell indices and force density (3 floats each), lattice units.
 struct SparseForces {
@@ -180,7 +186,7 @@ struct BulkStep {
   const Flag* flags;
   Grid g;
   CollisionParams p;
-  BulkSponge<L> sponge;
+  Sponge<L> sponge;
 
   GYRO_INLINE void operator()(int i, int j, int k) const {
     const Index N = g.n_cells;
@@ -202,16 +208,9 @@ struct BulkStep {
     collide<L, Op, Les, Force>(fs, p, p.force[0], p.force[1], p.force[2]);
     const Flag fl = flags[n];
     if constexpr (Force) {
-      // distance to the nearest absorbing face, capped at the thickness (written out: a local
-      // array of the six distances keeps GCC 12 from vectorizing the loop)
-      int d = sponge.thickness;
-      d = min_of(d, i + sponge.skip[0]), d = min_of(d, g.nx - 1 - i + sponge.skip[1]);
-      d = min_of(d, j + sponge.skip[2]), d = min_of(d, g.ny - 1 - j + sponge.skip[3]);
-      d = min_of(d, k + sponge.skip[4]), d = min_of(d, g.nz - 1 - k + sponge.skip[5]);
-      const float r = float(sponge.thickness - d) / float(sponge.thickness);
-      // a product, not a conditional: GCC does not if-convert (speculate) float arithmetic under
-      // -ftrapping-math, and the branch would keep the loop from vectorizing
-      const float sigma = sponge.strength * r * r * float((fl & kSponge) != 0);
+      // the mask is a product, not a conditional: GCC does not if-convert (speculate) float
+      // arithmetic under -ftrapping-math, and the branch would keep the loop from vectorizing
+      const float sigma = sponge.rate(g, i, j, k) * float((fl & kSponge) != 0);
       GYRO_UNROLL
       for (int q = 0; q < L::Q; ++q) fs[q] += sigma * (sponge.feq[q] - fs[q]);
     }
@@ -241,7 +240,7 @@ struct SpecialStep {
   CollisionParams p;
   WallLinks links;
   OpenFaces open;
-  Sponge sponge;
+  Sponge<L> sponge;
   SparseForces sparse;
 
   void operator()(Index m) const {
@@ -291,29 +290,12 @@ struct SpecialStep {
     }
     collide<L, Op, Les>(fs, p, fx, fy, fz);
 
-    if ((fl & kSponge) && sponge.thickness > 0) {
-      const int d = distance_to_open_face(i, j, k);
-      if (d < sponge.thickness) {
-        const float r = float(sponge.thickness - d) / float(sponge.thickness);
-        const float sigma = sponge.strength * r * r;
-        float feq[L::Q];
-        equilibrium<L>(open.rho_inf - 1.0f, open.u_inf[0], open.u_inf[1], open.u_inf[2], feq);
-        GYRO_UNROLL
-        for (int q = 0; q < L::Q; ++q) fs[q] += sigma * (feq[q] - fs[q]);
-      }
+    if (fl & kSponge) {
+      const float sigma = sponge.rate(g, i, j, k);
+      GYRO_UNROLL
+      for (int q = 0; q < L::Q; ++q) fs[q] += sigma * (sponge.feq[q] - fs[q]);
     }
     write_cell<L, Odd>(f, g, i, j, k, fs);
-  }
-
-  int distance_to_open_face(int i, int j, int k) const {
-    int d = 1 << 30;
-    const int dist[6] = {i, g.nx - 1 - i, j, g.ny - 1 - j, k, g.nz - 1 - k};
-    for (int a = 0; a < 6; ++a)
-      if ((open.kind[a] == int(FaceKind::Outflow) ||
-           (sponge.inflow && open.kind[a] == int(FaceKind::Inflow))) &&
-          dist[a] < d)
-        d = dist[a];
-    return d;
   }
 };
 

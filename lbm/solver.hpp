@@ -156,8 +156,7 @@ class Solver {
   void macroscopic_into(const Index* cells, Index count, float* out) const;
   void add_sparse_half_force(const Index* cells, std::vector<Macro>& out) const;
   OpenFaces open_faces() const;
-  Sponge sponge() const;
-  BulkSponge<L> bulk_sponge(const OpenFaces& open) const;
+  Sponge<L> sponge(const OpenFaces& open) const;
   /// The wall links for a kernel, recomputed first (LinkPrepass) if the state, the geometry or a
   /// wall's motion changed since: every step and readout goes through here.
   WallLinks links() const;

@@ -92,14 +92,9 @@ OpenFaces Solver<L, B>::open_faces() const {
 }
 
 template <class L, class B>
-Sponge Solver<L, B>::sponge() const {
-  return Sponge{cfg_.sponge_cells, float(cfg_.sponge_strength), cfg_.sponge_inflow};
-}
-
-template <class L, class B>
-BulkSponge<L> Solver<L, B>::bulk_sponge(const OpenFaces& open) const {
-  // the faces SpecialStep::distance_to_open_face counts, with this step's inflow/outflow choice
-  BulkSponge<L> b;
+Sponge<L> Solver<L, B>::sponge(const OpenFaces& open) const {
+  // the faces that absorb, with this step's inflow/outflow choice of the far-field faces
+  Sponge<L> b;
   b.thickness = std::max(cfg_.sponge_cells, 1);
   b.strength = cfg_.sponge_cells > 0 ? float(cfg_.sponge_strength) : 0.0f;
   const Index beyond = std::max({grid_.nx, grid_.ny, grid_.nz}) + b.thickness;
@@ -507,7 +502,7 @@ void Solver<L, B>::step() {
   }
 
   const SparseForces sparse{forced_cells_.data(), forced_values_.data(), forced_count_};
-  const Sponge sp = sponge();
+  const Sponge<L> sp = sponge(open);
   const Index* special = special_.data();
   const Index* forced = forced_cells_.data();
   const Index n_special = special_count_, n_forced = forced_count_;
@@ -518,7 +513,7 @@ void Solver<L, B>::step() {
     const core::Box3 box{{g.nx > 1 ? 1 : 0, 0, 0}, {g.nx > 1 ? g.nx - 1 : 1, g.ny, g.nz}};
     // the forced variant also relaxes the plain sponge cells (with no force its terms add zero)
     if (has_force || cfg_.sponge_cells > 0)
-      core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, true>{f, flags, g, p, bulk_sponge(open)});
+      core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, true>{f, flags, g, p, sp});
     else
       core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, false>{f, flags, g, p, {}});
     core::for_each_index(backend, n_special,
