@@ -31,14 +31,19 @@ struct WallMotion {
   float centre[kMaxMaterials][3] = {};
   bool moving[kMaxMaterials] = {};
 
+  /// u_wall at the point x.
+  void velocity(int m, float x, float y, float z, float (&out)[3]) const {
+    const float rx = x - centre[m][0], ry = y - centre[m][1], rz = z - centre[m][2];
+    out[0] = u[m][0] + omega[m][1] * rz - omega[m][2] * ry;
+    out[1] = u[m][1] + omega[m][2] * rx - omega[m][0] * rz;
+    out[2] = u[m][2] + omega[m][0] * ry - omega[m][1] * rx;
+  }
   /// c · u_wall at the point x.
   float c_dot_u(int m, float cx, float cy, float cz, float x, float y, float z) const {
     if (!moving[m]) return 0.0f;
-    const float rx = x - centre[m][0], ry = y - centre[m][1], rz = z - centre[m][2];
-    const float ux = u[m][0] + omega[m][1] * rz - omega[m][2] * ry;
-    const float uy = u[m][1] + omega[m][2] * rx - omega[m][0] * rz;
-    const float uz = u[m][2] + omega[m][0] * ry - omega[m][1] * rx;
-    return cx * ux + cy * uy + cz * uz;
+    float uw[3];
+    velocity(m, x, y, z, uw);
+    return cx * uw[0] + cy * uw[1] + cz * uw[2];
   }
 };
 

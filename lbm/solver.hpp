@@ -75,6 +75,20 @@ class Solver {
   /// get interpolated bounce-back with the wall fraction found by bisection along each link. Without
   /// one the wall is half-way (q = ½). Takes effect at the next commit_geometry.
   void set_surface(int material, std::function<bool(const std::array<double, 3>&)> inside);
+  /// What move_body changed: cells covered and uncovered, and the mass budget as the ground's
+  /// (`measured` the domain's mass change, `expected` the refilled cells' mass minus the covered ones').
+  struct BodyMove {
+    long covered = 0, uncovered = 0;
+    double measured = 0.0, expected = 0.0;
+  };
+  /// Moves body `material` (1 … kMaxMaterials − 2) to the cells whose centre lies inside `inside`
+  /// (lattice coordinates, the test of voxelize), looking at the cells of the box [lo, hi] only: the
+  /// body must lie in it before and after. Its wall takes the true surface of `inside`. A cell it
+  /// leaves is refilled with the equilibrium at the mean ρ and u of its fluid neighbours (the wall's
+  /// velocity there if it has none); a cell it covers is removed with its mass. Commits the geometry;
+  /// a rotating body (a 6-DOF fuselage) calls it when it has turned far enough to change its cells.
+  BodyMove move_body(int material, std::function<bool(const std::array<double, 3>&)> inside,
+                     std::array<int, 3> lo, std::array<int, 3> hi);
 
   // --- the aircraft frame -------------------------------------------------------------------------
   /// Far field u∞ and frame acceleration a (lattice units): the uniform body force −ρ∞ a keeps the

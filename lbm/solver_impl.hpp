@@ -468,6 +468,82 @@ void Solver<L, B>::set_ground(double z, std::array<double, 3> u, int material) {
 }
 
 template <class L, class B>
+typename Solver<L, B>::BodyMove Solver<L, B>::move_body(
+    int material, std::function<bool(const std::array<double, 3>&)> inside, std::array<int, 3> lo,
+    std::array<int, 3> hi) {
+  if (material < 1 || material >= kMaxMaterials - 1 || material == ground_.material)
+    throw ConfigError(fmt("solver: move_body of material {}; allowed: 1 … {}, not the ground's", material,
+                          kMaxMaterials - 2));
+  const Grid& g = grid_;
+  const int n[3] = {g.nx, g.ny, g.nz};
+  for (int a = 0; a < 3; ++a) lo[a] = std::max(lo[a], 0), hi[a] = std::min(hi[a], n[a] - 1);
+  std::vector<Index> covered, uncovered;
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i) {
+        const Index c = g.linear(i, j, k);
+        const Flag fl = flags_host_[std::size_t(c)];
+        const bool solid = flag_type(fl) == kSolid;
+        const bool mine = solid && flag_material(fl) == material;
+        const bool in = inside({double(i), double(j), double(k)});
+        if (mine && !in) uncovered.push_back(c);
+        if (!solid && in) covered.push_back(c);
+      }
+  BodyMove move;
+  move.covered = long(covered.size());
+  move.uncovered = long(uncovered.size());
+  surfaces_[std::size_t(material)] = inside;
+  if (covered.empty() && uncovered.empty()) {
+    geometry_committed_ = false;  // the same cells, a new surface: the link fractions change
+    return move;
+  }
+  const double before = total_mass();
+  // the refill state: the mean of each uncovered cell's fluid neighbours, read before any flag changes
+  std::vector<Index> sources;
+  std::vector<int> source_count(uncovered.size(), 0);
+  for (std::size_t m = 0; m < uncovered.size(); ++m) {
+    int i, j, k;
+    g.coords(uncovered[m], i, j, k);
+    for (int q = 1; q < L::Q; ++q) {
+      const Index nb = g.neighbour(i, j, k, L::cx(q), L::cy(q), L::cz(q));
+      if (flag_type(flags_host_[std::size_t(nb)]) == kSolid) continue;
+      sources.push_back(nb);
+      ++source_count[m];
+    }
+  }
+  const std::vector<Macro> source_state = macroscopic(sources);
+  std::vector<Macro> state(uncovered.size());
+  for (std::size_t m = 0, s = 0; m < uncovered.size(); ++m) {
+    double sum[4] = {0, 0, 0, 0};
+    for (int c = 0; c < source_count[m]; ++c, ++s) {
+      const Macro& src = source_state[s];
+      sum[0] += src.rho, sum[1] += src.ux, sum[2] += src.uy, sum[3] += src.uz;
+    }
+    int i, j, k;
+    g.coords(uncovered[m], i, j, k);
+    float uw[3];
+    walls_.velocity(material, float(i), float(j), float(k), uw);
+    if (source_count[m] > 0) {
+      // the velocity a linear profile gives at the cell: its centre lies ~½ cell from the wall it has
+      // just left, its neighbours' one cell farther (1½): a third of the way from the wall's velocity
+      const double w = 1.0 / source_count[m];
+      auto at_cell = [&](float wall, double nb) { return float(wall + (nb * w - wall) / 3.0); };
+      state[m] = {float(sum[0] * w), at_cell(uw[0], sum[1]), at_cell(uw[1], sum[2]), at_cell(uw[2], sum[3])};
+    } else {
+      state[m] = {float(cfg_.rho_inf), uw[0], uw[1], uw[2]};
+    }
+    move.expected += state[m].rho;
+  }
+  for (const Macro& m : macroscopic(covered)) move.expected -= m.rho;
+  for (Index c : covered) flags_host_[std::size_t(c)] = solid_flag(material);
+  for (Index c : uncovered) flags_host_[std::size_t(c)] = kFluid;
+  commit_geometry();
+  refill(uncovered, state);
+  move.measured = total_mass() - before;
+  return move;
+}
+
+template <class L, class B>
 void Solver<L, B>::refill(const std::vector<Index>& cells, const std::vector<Macro>& state) {
   const Index count = Index(cells.size());
   if (count == 0) return;
