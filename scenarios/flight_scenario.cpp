@@ -32,6 +32,7 @@ void read_domain(ParamReader& d, DomainSpec& s) {
   s.sponge_cells = d.integer("sponge_cells", s.sponge_cells, 0, 64);
   s.sponge_inflow = d.boolean("sponge_inflow", s.sponge_inflow);
   s.ease_in_s = d.number("ease_in_s", s.ease_in_s, 0.0, 100);
+  s.revoxelise_cells = d.number("revoxelise_cells", s.revoxelise_cells, 0.01, 2.0);
   d.finish();
 }
 
@@ -121,12 +122,8 @@ FlightScenario read_flight_scenario(toml::table& scenario, const std::string& fi
   ParamReader top(scenario, file, "");
   f.description = top.text("description", "");
   f.aircraft = read_named_aircraft(top, file, f.aircraft_table);
-  const std::string freedom = top.choice("freedom", "3dof", {"3dof", "6dof"});
-  if (freedom == "6dof")
-    top.reject("freedom",
-               "= \"6dof\": the coupled run supports \"3dof\" (attitude held, as in the seed's takeoff "
-               "studies) in this version; the 6-DOF rigid body exists in dynamics/ but the re-voxelised "
-               "fuselage does not yet");
+  f.freedom = top.choice("freedom", "3dof", {"3dof", "6dof"}) == "6dof" ? dynamics::Freedom::SixDof
+                                                                        : dynamics::Freedom::ThreeDof;
   {
     const auto w = top.numbers("wind_m_s", {0, 0, 0}, -50, 50);
     if (w.size() != 3) top.reject("wind_m_s", "must hold three numbers [x, y, z] (world axes)");
@@ -149,6 +146,29 @@ FlightScenario read_flight_scenario(toml::table& scenario, const std::string& fi
   {
     ParamReader c(top.table("controls"), file, "controls.");
     read_controls(c, f.controls);
+  }
+  if (top.has("pilot")) {
+    ParamReader pl(top.table("pilot"), file, "pilot.");
+    auto hold = [&](const char* key, double rate_gain_s, double limit_deg) -> std::optional<AttitudeHold> {
+      if (!pl.has(key)) return std::nullopt;
+      if (f.freedom != dynamics::Freedom::SixDof)
+        pl.reject(key,
+                  "holds an attitude, which a 3-DOF flight (attitude held) does not have; set freedom = "
+                  "\"6dof\" or leave [pilot] out");
+      ParamReader h(pl.table(key), file, std::string("pilot.") + key + ".");
+      AttitudeHold a;
+      a.target_rad = h.number("target_deg", 0.0, -30, 30) * kDeg;
+      a.gain = h.number("gain", a.gain, 0.0, 10.0);
+      a.rate_gain_s = h.number("rate_gain_s", rate_gain_s, 0.0, 10.0);
+      a.integral_gain_per_s = h.number("integral_gain_per_s", a.integral_gain_per_s, 0.0, 10.0);
+      a.limit_rad = h.number("limit_deg", limit_deg, 0.0, 30.0) * kDeg;
+      a.from_liftoff = h.choice("from", "start", {"start", "liftoff"}) == "liftoff";
+      h.finish();
+      return a;
+    };
+    f.roll_hold = hold("roll_hold", 0.3, 10.0);
+    f.pitch_hold = hold("pitch_hold", 0.5, 20.0);
+    pl.finish();
   }
   for (toml::table* t : top.tables("events")) {
     ParamReader e(*t, file, "events.");

@@ -30,6 +30,9 @@ struct DomainSpec {
   int sponge_cells = 0;
   bool sponge_inflow = false;  // the sponge in front of the inflow faces too, not only the outflow ones
   double ease_in_s = 0.2;      // the disc forcing rises linearly over this time from the start
+  /// 6-DOF: the fuselage is voxelised anew when its turn since the last time moves its farthest
+  /// point by this many cells (between times the wall keeps its place and turns with ω only)
+  double revoxelise_cells = 0.25;
 };
 
 struct InitialState {
@@ -78,6 +81,37 @@ struct Event {
   bool stop = false;
 };
 
+/// 6-DOF: the pilot's stick holding an attitude (a real gyroplane needs it from the moment it rotates:
+/// the disc tilted back 20° pitches the nose up once the nose wheel lifts, the engine's torque rolls
+/// the airframe). A PID law on a rotor shaft angle, added to its schedule: δ = −k e − k_rate ė − k_i ∫e
+/// dt with e = a − a_target, within ±limit (the integral stops growing where its term alone reaches
+/// the limit). Roll (right side down positive, rate p) acts on the shaft bank, pitch (nose up, rate q)
+/// on the shaft pitch φ_R; engaged from the start (or from the first liftoff). With the thrust T at the
+/// hub a height h over the c.g., k = 1 gives a stiffness T h per radian (6.6 kN m for the demo
+/// gyroplane climbing); k_rate = 0.3 s (roll, 250 kg m²) and 0.5 s (pitch, 700 kg m²) give damping
+/// ratios near 0.7. The integral is off by default (k_i = 0: a stability augmentation, the attitude
+/// settles where the aircraft's own moments balance the stick's spring); k_i = 0.5 /s trims the error
+/// out in a few seconds where the target can be held within the limit (a level roll can; a pitch
+/// attitude far from the one the forces ask for cannot, and the saturated integral then rocks it).
+struct AttitudeHold {
+  double target_rad = 0.0;
+  double gain = 1.0;                 // rad of shaft angle per rad of attitude error
+  double rate_gain_s = 0.3;          // rad of shaft angle per rad/s of attitude rate
+  double integral_gain_per_s = 0.0;  // rad of shaft angle per rad s of integrated error
+  double limit_rad = 0.1745;
+  bool from_liftoff = false;
+  static double clamp(double v, double l) { return v < -l ? -l : (v > l ? l : v); }
+  double command_rad(double angle_rad, double rate_rad_s, double integral_rad_s) const {
+    return clamp(
+        -gain * (angle_rad - target_rad) - rate_gain_s * rate_rad_s - integral_gain_per_s * integral_rad_s,
+        limit_rad);
+  }
+  void integrate(double angle_rad, double dt_s, double& integral_rad_s) const {
+    integral_rad_s += (angle_rad - target_rad) * dt_s;
+    if (integral_gain_per_s > 0) integral_rad_s = clamp(integral_rad_s, limit_rad / integral_gain_per_s);
+  }
+};
+
 struct StopRule {
   double time_s = 30.0;
   std::optional<double> after_liftoff_s, height_m, after_touchdown_s;
@@ -91,6 +125,7 @@ struct FlightScenario {
   DomainSpec domain;
   InitialState initial;
   Controls controls;
+  std::optional<AttitudeHold> roll_hold, pitch_hold;  // [pilot] (6-DOF only)
   std::vector<Event> events;
   StopRule stop;
   double history_interval_s = 0.05;

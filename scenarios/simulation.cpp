@@ -38,7 +38,9 @@ constexpr int kFuselageMaterial = 1;
 using Clock = std::chrono::steady_clock;
 
 /// The history columns (SI; the unit is the suffix of each name). Height is that of the lowest gear
-/// contact point above the runway (0 when standing on it), world z is the c.g.'s.
+/// contact point above the runway (0 when standing on it), world z is the c.g.'s. Attitude: pitch
+/// nose up, roll right side down, yaw nose left (positive); pitch rate and the pitching moments
+/// about the c.g. nose up (−ω_y, −M_y in body axes, y to the left).
 constexpr const char* kHistoryHeader =
     "t_s,x_m,z_m,height_m,vx_m_s,vz_m_s,airspeed_m_s,rotor_rpm,prop_rpm,rotor_thrust_n,rotor_fx_n,rotor_fz_n,"
     "rotor_torque_n_m,prop_thrust_n,prop_fx_n,prop_fz_n,prop_torque_n_m,fuselage_fx_n,fuselage_fz_n,fuselage_"
@@ -46,7 +48,9 @@ constexpr const char* kHistoryHeader =
     "fuselage_flow_fz_n,tail_fx_n,tail_fz_n,gear_fx_n,gear_fz_n,rolling_resistance_n,phi_r_deg,theta_r_deg,"
     "teeter_a1_deg,teeter_"
     "b1_deg,"
-    "theta_p_deg,throttle,clutch,brake,ground_z_cells";
+    "theta_p_deg,throttle,clutch,brake,ground_z_cells,pitch_deg,roll_deg,yaw_deg,pitch_rate_deg_s,rotor_"
+    "pitch_moment_n_m,prop_pitch_moment_n_m,tail_pitch_moment_n_m,fuselage_pitch_moment_n_m,gear_pitch_"
+    "moment_n_m,rotor_bank_deg";
 
 constexpr std::size_t count_columns(const char* h) {
   std::size_t n = 1;
@@ -65,6 +69,12 @@ struct EventState {
 DiscOutline disc_outline(const PictureAxes& axes, const actuator::HubPose& pose, double radius_m) {
   return {axes.from_lattice_m(pose.centre_m), radius_m * (pose.hub_to_world * Vec3::UnitX()),
           radius_m * (pose.hub_to_world * Vec3::UnitY())};
+}
+
+/// Pitch (nose up), roll (right side down) and yaw (nose left) of a body-to-world attitude, rad.
+Vec3 attitude_angles(const core::Quat& a) {
+  const Vec3 x = a * Vec3::UnitX(), y = a * Vec3::UnitY(), z = a * Vec3::UnitZ();
+  return {std::asin(std::clamp(x.z(), -1.0, 1.0)), std::atan2(y.z(), z.z()), std::atan2(x.y(), x.x())};
 }
 
 /// Height of the lowest gear point above the runway z = 0.
@@ -135,14 +145,37 @@ json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
   cfg.u_inf = to_lat(u_inf0);
   lbm::Solver<L> s(cfg);
 
-  // Fuselage: cells whose centre lies inside a part (attitude held in 3-DOF: voxelised once).
-  const core::Quat att0 = st.attitude;
-  const long fuselage_cells =
-      lbm::voxelize(s, std::function<bool(const lbm::Point3&)>([&ac, att0, cg_lat, dx](const lbm::Point3& p) {
-                      const Vec3 body = att0.conjugate() * ((Vec3(p[0], p[1], p[2]) - cg_lat) * dx);
-                      return ac.fuselage_contains(body);
-                    }),
-                    kFuselageMaterial);
+  // Fuselage: the cells whose centre lies inside a part at the attitude `a`. In 3-DOF (attitude held)
+  // voxelised once; in 6-DOF again whenever its turn since the last time has moved its farthest cell
+  // by domain.revoxelise_cells (below), its wall moving at ω × r in between.
+  const bool six_dof = f.freedom == dynamics::Freedom::SixDof;
+  auto fuselage_at = [&ac, cg_lat, dx](const core::Quat& a) {
+    return std::function<bool(const lbm::Point3&)>([&ac, a, cg_lat, dx](const lbm::Point3& p) {
+      const Vec3 body = a.conjugate() * ((Vec3(p[0], p[1], p[2]) - cg_lat) * dx);
+      return ac.fuselage_contains(body);
+    });
+  };
+  core::Quat voxel_attitude = st.attitude;
+  const long fuselage_cells = lbm::voxelize(s, fuselage_at(voxel_attitude), kFuselageMaterial);
+  // the box a turning fuselage stays in: its farthest cell from the c.g. (plus one) in every direction
+  double reach_cells = 0.0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const lbm::Flag fl = s.host_flags()[std::size_t(s.grid().linear(i, j, k))];
+        if (lbm::flag_type(fl) == lbm::kSolid && lbm::flag_material(fl) == kFuselageMaterial)
+          reach_cells = std::max(reach_cells, (Vec3(i, j, k) - cg_lat).norm());
+      }
+  const std::array<int, 3> box_lo{int(std::floor(cg_lat.x() - reach_cells - 1.5)),
+                                  int(std::floor(cg_lat.y() - reach_cells - 1.5)),
+                                  int(std::floor(cg_lat.z() - reach_cells - 1.5))};
+  const std::array<int, 3> box_hi{int(std::ceil(cg_lat.x() + reach_cells + 1.5)),
+                                  int(std::ceil(cg_lat.y() + reach_cells + 1.5)),
+                                  int(std::ceil(cg_lat.z() + reach_cells + 1.5))};
+  long revoxelisations = 0;
+  double pitch_integral = 0.0, roll_integral = 0.0;  // the pilot's attitude holds (rad s)
+  double revoxelise_wall = 0.0;                      // this process's, not checkpointed
+  typename lbm::Solver<L>::BodyMove fuselage_moves;  // summed: cells covered and uncovered, mass budget
   auto ground_z = [&](const dynamics::BodyState& b) { return cg_lat.z() - b.position_m.z() / dx; };
   // The runway moves at −V_cg in the lattice, its normal (vertical) part included: without it the wall
   // would hold the air still in z while its position moves, and a runway coming into the lattice under
@@ -154,8 +187,8 @@ json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
   s.initialize_uniform(1.0, cfg.u_inf);
 
   const double nu_eff = (cfg.tau - 0.5) / 3.0 * dx * dx / dt;
-  core::log_info("aircraft {}: {:.0f} kg, rotor R {} m, {} fuselage cells; {} 3-DOF", ac.name, mass, radius,
-                 fuselage_cells, f.file);
+  core::log_info("aircraft {}: {:.0f} kg, rotor R {} m, {} fuselage cells; {} {}", ac.name, mass, radius,
+                 fuselage_cells, f.file, six_dof ? "6-DOF" : "3-DOF");
   core::log_info("lattice {} {}x{}x{} = {:.2f} M cells, dx {:.3f} m (R/{}), dt {:.3f} ms; {} m/s = u_lat {}",
                  d.lattice, nx, ny, nz, double(nx) * ny * nz * 1e-6, dx, d.cells_per_radius, 1e3 * dt,
                  d.max_speed_m_s, d.u_lattice_limit);
@@ -260,7 +293,9 @@ json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
     ar(threads, n_start, st, t, next_history, max_height, max_airspeed, accel, liftoff, touchdown,
        liftoff_rotor_rpm, liftoff_airspeed, liftoffs, stop_reason, event_stop, rotor_rpm_trace, next_frame,
        frame_wall_max, iso_levels, next_volume, volume_wall, prev_vz, failure_time, trace, energy,
-       engine_override, clutch_override, brake_override, ev_state, next_checkpoint, history_bytes);
+       engine_override, clutch_override, brake_override, ev_state, next_checkpoint, history_bytes,
+       voxel_attitude, revoxelisations, pitch_integral, roll_integral, fuselage_moves.covered,
+       fuselage_moves.uncovered, fuselage_moves.measured, fuselage_moves.expected);
     for (json* j : {&events, &frame_files}) {  // as text: nlohmann writes doubles round-trip exact
       std::string text = reading ? std::string() : j->dump();
       ar(text);
@@ -279,10 +314,12 @@ json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
     drive.serialize(ar);
     tracker.serialize(ar);
     volumes.serialize(ar);
-    if constexpr (reading)
+    if constexpr (reading) {
+      s.set_surface(kFuselageMaterial, fuselage_at(voxel_attitude));  // the wall of the restored cells
       s.load_state(ar);
-    else
+    } else {
       s.save_state(ar);
+    }
   };
   if (resume) {
     const LoadedCheckpoint ck = read_newest_checkpoint(out.dir(), fingerprint);
@@ -313,7 +350,18 @@ json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
     for (long n = n_start;; ++n) {
       // controls at t (the schedules as events have retargeted them)
       const Controls& c = live;
-      const double phi_r = c.rotor_pitch.at(t), bank = c.rotor_bank.at(t);
+      // the pilot's attitude holds (6-DOF): nose up is −ω_y, right side down +ω_x in body axes
+      const Vec3 angles_now = attitude_angles(st.attitude);
+      auto stick = [&](const std::optional<AttitudeHold>& hold, double angle, double rate, double& integral) {
+        if (!hold || (hold->from_liftoff && liftoffs == 0)) return 0.0;
+        const double change = hold->command_rad(angle, rate, integral);
+        hold->integrate(angle, dt, integral);
+        return change;
+      };
+      const double phi_r =
+          c.rotor_pitch.at(t) + stick(f.pitch_hold, angles_now[0], -st.omega_body_rad_s.y(), pitch_integral);
+      const double bank =
+          c.rotor_bank.at(t) + stick(f.roll_hold, angles_now[1], st.omega_body_rad_s.x(), roll_integral);
       const actuator::DiscControls rotor_ctrl{c.rotor_collective.at(t), c.cyclic_cos.at(t),
                                               c.cyclic_sin.at(t)};
       const bool clutch = clutch_override ? *clutch_override : t < c.clutch_release_s;
@@ -338,6 +386,22 @@ json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
       const double a_scale = dt * dt / dx;
       s.set_frame(to_lat(u_inf), {accel.x() * a_scale, accel.y() * a_scale, accel.z() * a_scale});
       s.set_ground(ground_z(st), ground_velocity(st));
+      // 6-DOF: the lattice keeps world axes, the aircraft turns in it at ω (world axes, rad per step)
+      const Vec3 omega_w = st.attitude * st.omega_body_rad_s;
+      if (six_dof) {
+        const Vec3 w = omega_w * dt;
+        s.set_wall_motion(kFuselageMaterial, {0, 0, 0}, {w.x(), w.y(), w.z()},
+                          {cg_lat.x(), cg_lat.y(), cg_lat.z()});
+        if (st.attitude.angularDistance(voxel_attitude) * reach_cells >= d.revoxelise_cells) {
+          const auto w0 = Clock::now();
+          const auto m = s.move_body(kFuselageMaterial, fuselage_at(st.attitude), box_lo, box_hi);
+          revoxelise_wall += std::chrono::duration<double>(Clock::now() - w0).count();
+          voxel_attitude = st.attitude;
+          ++revoxelisations;
+          fuselage_moves.covered += m.covered, fuselage_moves.uncovered += m.uncovered;
+          fuselage_moves.measured += m.measured, fuselage_moves.expected += m.expected;
+        }
+      }
 
       // discs
       const core::Quat& att = st.attitude;
@@ -345,14 +409,19 @@ json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
       actuator::HubPose rpose, ppose;
       rpose.centre_m = cg_m + att * ac.rotor.hub_m;
       rpose.hub_to_world = actuator::rotor_hub_to_world(att, phi_r, bank);
+      rpose.velocity_m_s = omega_w.cross(att * ac.rotor.hub_m);  // relative to the lattice (0 in 3-DOF)
+      rpose.rate_rad_s = omega_w;
       ppose.centre_m = cg_m + att * ac.propeller.hub_m;
       ppose.hub_to_world = actuator::propeller_hub_to_world(att, ac.propeller_up_rad, ac.propeller_left_rad);
+      ppose.velocity_m_s = omega_w.cross(att * ac.propeller.hub_m);
+      ppose.rate_rad_s = omega_w;
       spreader.clear();
       const actuator::RotorState& rs =
           rotor.update(sampler, rpose, st.spin_rad_s[0], rotor_ctrl, spreader, s.host_flags());
       const actuator::RotorState& ps = prop.update(sampler, ppose, drive.omega_rad_s(),
                                                    {drive.pitch_rad(), 0, 0}, spreader, s.host_flags());
-      const actuator::SurfaceLoads& tl = surfaces.update(sampler, cg_lat, att, spreader, s.host_flags());
+      const actuator::SurfaceLoads& tl =
+          surfaces.update(sampler, cg_lat, att, spreader, s.host_flags(), omega_w);
       spreader.apply(s, d.ease_in_s > 0 ? std::min(1.0, t / d.ease_in_s) : 1.0);
       s.step();
 
@@ -370,10 +439,24 @@ json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
 
       // dynamics: aerodynamic loads frozen over the step, gear and rotor speed at every RK stage
       const Vec3 aero_force = rs.force_world_n + ps.force_world_n + tl.force_world_n + fus_force;
-      const Vec3 aero_moment = (att * ac.rotor.hub_m).cross(rs.force_world_n) + rs.moment_world_n_m +
-                               (att * ac.propeller.hub_m).cross(ps.force_world_n) + ps.moment_world_n_m +
-                               tl.moment_world_n_m + fus_moment;
+      // About the c.g., world axes. The air's torque about a shaft turns the rotor or the propeller
+      // (their speeds are states of their own); the airframe feels the reaction of what drives or
+      // brakes them: the pre-rotator and the bearing friction, the engine (its torque of the last step).
       const double q_aero = rs.loads.aero_torque_n_m;
+      const Vec3 rotor_shaft = rpose.hub_to_world * Vec3(0, 0, ac.rotor.geometry.sense);
+      const Vec3 prop_shaft = ppose.hub_to_world * Vec3(0, 0, ac.propeller.geometry.sense);
+      const double rotor_internal =
+          ac.rotor_speed.drive_torque(st.spin_rad_s[0], clutch) -
+          (st.spin_rad_s[0] > 0 ? ac.rotor_speed.friction_torque_n_m : 0.0);  // on the rotor
+      const Vec3 rotor_moment = (att * ac.rotor.hub_m).cross(rs.force_world_n) + rs.moment_world_n_m -
+                                (q_aero + rotor_internal) * rotor_shaft;
+      // The propeller's spin angular momentum H turns with the airframe: the gyroscopic moment −ω × H.
+      // (The teetering rotor's disc is free on its hinge: its precession comes from the flapping.)
+      const Vec3 prop_spin_momentum = ac.engine.inertia_kg_m2 * drive.omega_rad_s() * prop_shaft;
+      const Vec3 prop_moment = (att * ac.propeller.hub_m).cross(ps.force_world_n) + ps.moment_world_n_m -
+                               (ps.loads.aero_torque_n_m + drive.engine_torque_n_m()) * prop_shaft -
+                               omega_w.cross(prop_spin_momentum);
+      const Vec3 aero_moment = rotor_moment + prop_moment + tl.moment_world_n_m + fus_moment;
       const auto loads = [&](double, const dynamics::BodyState& x) {
         const auto gl = dynamics::gear_loads(ac.gear, x, 0.0, brake);
         dynamics::Loads l;
@@ -537,6 +620,9 @@ json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
         trace.push_back({t, st.position_m.x() - x0, height, st.velocity_m_s.x(), st.velocity_m_s.z(),
                          st.spin_rad_s[0] / kRpm, clutch, energy});
         const auto& fl = rs.flap;
+        const Vec3 angles = attitude_angles(st.attitude);
+        const core::Quat to_body = st.attitude.conjugate();
+        auto nose_up = [&](const Vec3& moment_world) { return -(to_body * moment_world).y(); };
         // (value, decimals) in the order of kHistoryHeader
         const std::pair<double, int> row[] = {{t, 4},
                                               {st.position_m.x() - x0, 4},
@@ -572,7 +658,17 @@ json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
                                               {drive.throttle(), 3},
                                               {clutch ? 1.0 : 0.0, 0},
                                               {brake, 2},
-                                              {ground_z(st), 3}};
+                                              {ground_z(st), 3},
+                                              {angles[0] / kDeg, 4},
+                                              {angles[1] / kDeg, 4},
+                                              {angles[2] / kDeg, 4},
+                                              {-st.omega_body_rad_s.y() / kDeg, 4},
+                                              {nose_up(rotor_moment), 2},
+                                              {nose_up(prop_moment), 2},
+                                              {nose_up(tl.moment_world_n_m), 2},
+                                              {nose_up(fus_moment), 2},
+                                              {-gl.moment_body_n_m.y(), 2},
+                                              {bank / kDeg, 3}};
         static_assert(std::size(row) == kHistoryColumns, "one value per history column");
         std::string line;
         for (const auto& [v, decimals] : row) line += core::fmt("{:.{}f},", v, decimals);
@@ -681,6 +777,18 @@ json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
   sum["lattice"] = d.lattice;
   sum["grid_viscosity_m2_s"] = nu_eff;
   sum["fuselage_cells"] = fuselage_cells;
+  sum["freedom"] = six_dof ? "6dof" : "3dof";
+  if (six_dof) {
+    sum["final"]["pitch_deg"] = attitude_angles(st.attitude)[0] / kDeg;
+    sum["fuselage_revoxelisations"] = revoxelisations;
+    sum["fuselage_revoxelise_wall_time_s"] = revoxelise_wall;
+    sum["fuselage_cells_moved"] = {{"covered", fuselage_moves.covered},
+                                   {"uncovered", fuselage_moves.uncovered}};
+    // the mass the moves added or removed, relative to the domain's (as the ground's budget)
+    sum["fuselage_mass_change"] = {{"measured", fuselage_moves.measured},
+                                   {"expected", fuselage_moves.expected},
+                                   {"relative_to_domain", fuselage_moves.measured / s.total_mass()}};
+  }
   sum["fuselage_loads"] = ac.fuselage_loads == FuselageLoads::Flow ? "flow" : "drag_area";
   sum["frames"] = frame_files;
   sum["frame_wall_time_max_s"] = frame_wall_max;

@@ -167,3 +167,47 @@ TEST(FlightScenarios, ShippedFilesReadAndAircraftSetApplies) {
   EXPECT_NE(config_error([&] { (void)read_flight_scenario(bad, jump); }).find("aircraft_set"),
             std::string::npos);
 }
+
+// The pilot's attitude hold: the stick opposes the error and its rate (a sign slip would double
+// the roll instead of levelling it), stays within its limit, and the integral stops where its own
+// term reaches the limit (no wind-up past it).
+TEST(AttitudeHold, OpposesTheErrorWithinItsLimit) {
+  AttitudeHold h;
+  h.gain = 1.0, h.rate_gain_s = 0.3, h.integral_gain_per_s = 0.5, h.limit_rad = 0.2;
+  h.target_rad = 0.05;
+  EXPECT_NEAR(h.command_rad(0.15, 0.0, 0.0), -0.1, 1e-12);   // 0.1 rad too far: 0.1 rad back
+  EXPECT_NEAR(h.command_rad(0.05, -0.2, 0.0), 0.06, 1e-12);  // on target, turning away at 0.2 rad/s
+  EXPECT_NEAR(h.command_rad(0.05, 0.0, 0.1), -0.05, 1e-12);  // the integral's share
+  EXPECT_NEAR(h.command_rad(2.0, 0.0, 0.0), -0.2, 1e-12);    // limited
+  EXPECT_NEAR(h.command_rad(-2.0, 0.0, 0.0), 0.2, 1e-12);
+  double integral = 0.0;
+  h.integrate(0.15, 0.5, integral);
+  EXPECT_NEAR(integral, 0.05, 1e-12);  // 0.1 rad for 0.5 s
+  for (int k = 0; k < 100; ++k) h.integrate(1.0, 1.0, integral);
+  EXPECT_NEAR(integral, 0.4, 1e-12);  // 0.5/s × 0.4 rad s = the 0.2 rad limit
+}
+
+// [pilot] in a scenario: read with its defaults in 6-DOF, refused in 3-DOF (no attitude to hold), a
+// wrong key named.
+TEST(FlightScenarios, PilotHoldsNeedSixDof) {
+  const std::string file = std::string(GYRO_SOURCE_DIR) + "/scenarios/classic_takeoff.toml";
+  toml::table t = load_toml(file);
+  apply_override(t, "freedom=\"6dof\"");
+  apply_override(t, "pilot.roll_hold.integral_gain_per_s=0.5");
+  const FlightScenario f = read_flight_scenario(t, file);
+  EXPECT_EQ(f.freedom, dynamics::Freedom::SixDof);
+  ASSERT_TRUE(f.roll_hold.has_value());
+  EXPECT_FALSE(f.pitch_hold.has_value());
+  EXPECT_NEAR(f.roll_hold->rate_gain_s, 0.3, 1e-12);
+  EXPECT_NEAR(f.roll_hold->integral_gain_per_s, 0.5, 1e-12);
+  EXPECT_FALSE(f.roll_hold->from_liftoff);
+  toml::table three = load_toml(file);
+  apply_override(three, "pilot.pitch_hold.gain=1");
+  EXPECT_NE(config_error([&] { (void)read_flight_scenario(three, file); }).find("pilot.pitch_hold"),
+            std::string::npos);
+  toml::table typo = load_toml(file);
+  apply_override(typo, "freedom=\"6dof\"");
+  apply_override(typo, "pilot.roll_hold.gian=1");
+  EXPECT_NE(config_error([&] { (void)read_flight_scenario(typo, file); }).find("pilot.roll_hold.gian"),
+            std::string::npos);
+}

@@ -146,6 +146,32 @@ TEST(Restart, KilledAndResumedRunIsBitIdentical) {
   EXPECT_NE(r.err.find("checkpoint_every_s"), std::string::npos) << r.err;
 }
 
+// 6-DOF: the fuselage re-voxelised as it turns (here every 0.01 cell of its farthest point's travel, so
+// it happens after the checkpoint too) and the pilot's holds with their integrals: resumed from the
+// first of two checkpoints, the run ends bit-identical to the one never stopped.
+TEST(Restart, SixDofResumedFromAnEarlierCheckpointIsBitIdentical) {
+  const std::string args =
+      "tiny_flight.toml --set 'freedom=\"6dof\"' --set domain.revoxelise_cells=0.01 "
+      "--set initial.pitch_deg=3 --set stop.time_s=1.0 "
+      "--set outputs.checkpoint_every_s=0.3 --set outputs.plots=false "
+      "--set pilot.roll_hold.integral_gain_per_s=0.5 --set pilot.pitch_hold.gain=1 ";
+  const fs::path whole = fresh_dir("restart_6dof_whole"), run = fresh_dir("restart_6dof");
+  auto r = gyrosim("run " + kData + args + "--out " + whole.string(), "OMP_NUM_THREADS=2 ");
+  ASSERT_EQ(r.code, 0) << r.err;
+  fs::copy(whole, run, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  fs::remove(run / "summary.json");
+  std::vector<fs::path> ck;
+  for (const auto& e : fs::directory_iterator(run / "checkpoints")) ck.push_back(e.path());
+  std::sort(ck.begin(), ck.end());
+  ASSERT_EQ(ck.size(), 2u);
+  fs::remove(ck.back());
+  r = gyrosim("run " + kData + args + "--resume " + run.string(), "OMP_NUM_THREADS=2 ");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("resumed from"), std::string::npos) << r.err;
+  EXPECT_EQ(bytes(run / "history.csv"), bytes(whole / "history.csv"));
+  EXPECT_EQ(summary_without_wall_times(run), summary_without_wall_times(whole));
+}
+
 TEST(Restart, DamagedNewestCheckpointFallsBackToTheOneBefore) {
   // two checkpoints kept; the newest one's payload is damaged (one byte flipped): the checksum
   // refuses it and the run resumes from the older one, still ending bit-identical
