@@ -16,16 +16,20 @@
 
 namespace fs = std::filesystem;
 
-TEST(ClassicTakeoff, PlausibleAgainstLightGyroplaneData) {
-  const fs::path out = fs::temp_directory_path() / ("gyrosim_takeoff_" + std::to_string(::getpid()));
+namespace {
+/// Runs the classic takeoff with `args` into a fresh folder; its summary.
+nlohmann::json run_takeoff(const fs::path& out, const std::string& args) {
   fs::remove_all(out);
   const std::string cmd = std::string(GYROSIM_EXE) + " run " + GYRO_SOURCE_DIR +
-                          "/scenarios/classic_takeoff.toml --out " + out.string();
+                          "/scenarios/classic_takeoff.toml " + args + " --out " + out.string();
   const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
   std::ifstream in(out / "summary.json");
-  const auto s = nlohmann::json::parse(in);
-  std::cout << s.dump(2) << "\n";
+  return nlohmann::json::parse(in);
+}
+
+/// The takeoff against public light-gyroplane data.
+void expect_plausible_takeoff(const nlohmann::json& s) {
   ASSERT_FALSE(s["liftoff_time_s"].is_null()) << "no liftoff";
   // Lift-off speed 60–110 km/h and ground run 30–400 m (issue 5; Trendak Tercel manual: lift-off about
   // 85–90 km/h; MT-03 data: take-off roll of the order of 60–300 m, DESIGN.md §11).
@@ -43,6 +47,14 @@ TEST(ClassicTakeoff, PlausibleAgainstLightGyroplaneData) {
   const double rpm = s["climb_rotor_rpm"].get<double>(), rate = s["climb_rotor_rpm_rate_rpm_s"].get<double>();
   EXPECT_LT(std::abs(rate), 0.02 * rpm) << rpm << " rpm changing at " << rate << " rpm/s";
   EXPECT_TRUE(s["airborne_at_end"].get<bool>());
+}
+}  // namespace
+
+TEST(ClassicTakeoff, PlausibleAgainstLightGyroplaneData) {
+  const fs::path out = fs::temp_directory_path() / ("gyrosim_takeoff_" + std::to_string(::getpid()));
+  const auto s = run_takeoff(out, "");
+  std::cout << s.dump(2) << "\n";
+  expect_plausible_takeoff(s);
   fs::remove_all(out);
 }
 
@@ -52,28 +64,11 @@ TEST(ClassicTakeoff, PlausibleAgainstLightGyroplaneData) {
 // its climb attitude, the mass those moves add or remove under 1e-4 of the domain's. About 2 minutes.
 TEST(ClassicTakeoff, SixDofWithThePilotHoldingTheAttitude) {
   const fs::path out = fs::temp_directory_path() / ("gyrosim_takeoff6_" + std::to_string(::getpid()));
-  fs::remove_all(out);
-  const std::string cmd = std::string(GYROSIM_EXE) + " run " + GYRO_SOURCE_DIR +
-                          "/scenarios/classic_takeoff.toml --set 'freedom=\"6dof\"' "
-                          "--set pilot.roll_hold.integral_gain_per_s=0.5 --set pilot.pitch_hold.gain=1 "
-                          "--set 'outputs.frames=[]' --out " +
-                          out.string();
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
-  std::ifstream in(out / "summary.json");
-  const auto s = nlohmann::json::parse(in);
-  ASSERT_FALSE(s["liftoff_time_s"].is_null()) << "no liftoff";
-  const double v_kmh = 3.6 * s["liftoff_airspeed_m_s"].get<double>();
-  EXPECT_GE(v_kmh, 60.0);
-  EXPECT_LE(v_kmh, 110.0);
-  const double run = s["ground_run_m"].get<double>();
-  EXPECT_GE(run, 30.0);
-  EXPECT_LE(run, 400.0);
-  EXPECT_GT(s["liftoff_rotor_rpm"].get<double>(), 250.0);
-  ASSERT_TRUE(s.contains("climb_rotor_rpm"));
-  const double rpm = s["climb_rotor_rpm"].get<double>(), rate = s["climb_rotor_rpm_rate_rpm_s"].get<double>();
-  EXPECT_LT(std::abs(rate), 0.02 * rpm) << rpm << " rpm changing at " << rate << " rpm/s";
-  EXPECT_TRUE(s["airborne_at_end"].get<bool>());
+  const auto s = run_takeoff(out,
+                             "--set 'freedom=\"6dof\"' --set pilot.roll_hold.integral_gain_per_s=0.5 "
+                             "--set pilot.pitch_hold.gain=1 --set 'outputs.frames=[]'");
+  expect_plausible_takeoff(s);
+  if (s["liftoff_time_s"].is_null()) return;
   EXPECT_EQ(s["liftoffs"].get<int>(), 1);  // no bounce: it flew off and stayed up
   EXPECT_GT(s["fuselage_revoxelisations"].get<int>(), 0);
   EXPECT_LT(std::abs(s["fuselage_mass_change"]["relative_to_domain"].get<double>()), 1e-4);
