@@ -498,7 +498,7 @@ typename Solver<L, B>::BodyMove Solver<L, B>::move_body(
     return move;
   }
   const double before = total_mass();
-  // the refill state: the mean of each uncovered cell's fluid neighbours, read before any flag changes
+  // the refill state from each uncovered cell's fluid neighbours, read before any flag changes
   std::vector<Index> sources;
   std::vector<int> source_count(uncovered.size(), 0);
   for (std::size_t m = 0; m < uncovered.size(); ++m) {
