@@ -37,8 +37,9 @@ struct OpenFaces {
   int kind[6] = {0, 0, 0, 0, 0, 0};
   float rho_inf = 1.0f;
   float u_inf[3] = {0, 0, 0};
-  float* state = nullptr;                // 4 floats (ρ, ux, uy, uz) per face cell, written by FacePrepass
-  const float* profile = nullptr;        // optional 3 floats per face cell added to u∞ on inflow faces
+  float* state = nullptr;  // 4 floats (ρ, ux, uy, uz) per face cell, written by FacePrepass
+  const float* profile =
+      nullptr;  // optional 3 floats per face cell added to u∞ on Inflow and Equilibrium faces
   Index offset[6] = {0, 0, 0, 0, 0, 0};  // start of each face's plane in state/profile (in cells)
   bool any = false;
 
@@ -259,18 +260,17 @@ struct SpecialStep {
       float rho = open.rho_inf, ux = open.u_inf[0], uy = open.u_inf[1], uz = open.u_inf[2];
       if (face >= 0) {
         const float* s = open.state + 4 * (open.offset[face] + plane);
-        if (open.kind[face] == int(FaceKind::Inflow)) {
-          rho = s[0];
-          if (open.profile) {
-            const float* pr = open.profile + 3 * (open.offset[face] + plane);
-            ux += pr[0], uy += pr[1], uz += pr[2];
-          }
-        } else if (open.kind[face] == int(FaceKind::Outflow)) {
+        const float* pr = open.profile ? open.profile + 3 * (open.offset[face] + plane) : nullptr;
+        if (open.kind[face] == int(FaceKind::Outflow)) {
           // zero gradient of u from the inner cell. The populations written here are post-collision
           // ones; the inner cell's carry u + F/(2ρ) after its collision (Guo), so the face matches
           // that — without the term an accelerating frame lags at the faces
           const float half = 0.5f / rho;
           ux = s[1] + p.force[0] * half, uy = s[2] + p.force[1] * half, uz = s[3] + p.force[2] * half;
+        } else {
+          // Inflow: ρ from the inner cell; Equilibrium: ρ∞. Both: u∞ + the face's profile
+          if (open.kind[face] == int(FaceKind::Inflow)) rho = s[0];
+          if (pr) ux += pr[0], uy += pr[1], uz += pr[2];
         }
       }
       equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);

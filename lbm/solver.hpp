@@ -117,7 +117,8 @@ class Solver {
     std::vector<float> pressure;
   };
   GroundLoads ground_loads() const;
-  /// Velocity added to u∞ on an Inflow face, per face cell (i, j, k) (e.g. a parabolic profile).
+  /// Velocity added to u∞ on an Inflow or Equilibrium face, per face cell (i, j, k) (e.g. a parabolic
+  /// profile, or a jet's nozzle in an Equilibrium face: a reservoir at ρ∞ and rest around it).
   void set_inflow_profile(int face, const std::function<std::array<double, 3>(int, int, int)>& profile);
 
   // --- state ------------------------------------------------------------------------------------

@@ -291,8 +291,10 @@ void Solver<L, B>::set_wall_motion(int material, std::array<double, 3> u, std::a
 template <class L, class B>
 void Solver<L, B>::set_inflow_profile(int face,
                                       const std::function<std::array<double, 3>(int, int, int)>& profile) {
-  if (face < 0 || face > 5 || cfg_.faces[face] != FaceKind::Inflow)
-    throw ConfigError(fmt("solver: inflow profile on face {}, which is not an Inflow face", face));
+  if (face < 0 || face > 5 ||
+      (cfg_.faces[face] != FaceKind::Inflow && cfg_.faces[face] != FaceKind::Equilibrium))
+    throw ConfigError(
+        fmt("solver: inflow profile on face {}, which is neither an Inflow nor an Equilibrium face", face));
   std::vector<float> host(std::size_t(3 * face_cells_), 0.0f);
   if (has_profile_) face_profile_.copy_to_host(host.data(), Index(host.size()));
   const Grid& g = grid_;

@@ -81,6 +81,33 @@ TEST(OpenFaces, UniformStreamPassesThrough) {
   }
 }
 
+// A velocity profile on an Equilibrium face (a nozzle in a reservoir face): f = feq(ρ∞, u∞ + profile)
+// there. Uniform flow entering through it at w (u∞ = 0) and leaving through an outflow face is a
+// steady state, kept to float rounding; were the profile ignored, the face would hold the fluid at
+// rest and the stream would change by O(w) within a few cells of it. A profile on a face that
+// takes ρ and u from the flow (Outflow) is refused.
+TEST(OpenFaces, EquilibriumFaceProfileSetsItsVelocity) {
+  SolverConfig c;
+  c.extent = {4, 4, 16};
+  c.tau = 0.6;
+  c.faces = {FaceKind::Periodic, FaceKind::Periodic,    FaceKind::Periodic,
+             FaceKind::Periodic, FaceKind::Equilibrium, FaceKind::Outflow};
+  const double w = 0.04;
+  Solver<D3Q19> s(c);
+  s.set_inflow_profile(4, [&](int, int, int) { return std::array<double, 3>{0, 0, w}; });
+  s.initialize_uniform(1.0, {0, 0, w});
+  s.run(300);
+  for (const auto& m : s.macroscopic_field()) {
+    EXPECT_NEAR(m.uz, w, 1e-6);
+    EXPECT_NEAR(m.rho, 1.0, 1e-6);
+  }
+  EXPECT_THROW(s.set_inflow_profile(5,
+                                    [](int, int, int) {
+                                      return std::array<double, 3>{0, 0, 0};
+                                    }),
+               core::ConfigError);
+}
+
 // A density pulse released in a box with open faces leaves it: the far field absorbs it, the mass
 // returns to that of the rest state, and nothing is reflected back to keep the pulse alive.
 TEST(OpenFaces, PressurePulseLeavesTheDomain) {
