@@ -7,7 +7,8 @@
 ///   bits 5–7  material of a solid cell (0 = fixed wall, 1–7 bodies with their own motion/loads);
 ///             for a non-solid cell bit 5 marks the sponge layer
 /// A cell whose byte is 0 is plain interior fluid and takes the vectorized bulk path, as does a fluid
-/// cell whose only bit is the sponge bit (the bulk kernel relaxes it); every other non-solid cell is
+/// cell whose only bits are the sponge bit (the bulk kernel relaxes it) and the near-solid bit (its
+/// wall populations are put in place before the step, lbm/links.hpp); every other non-solid cell is
 /// on the sparse "special" list and takes the general path.
 #include <cstdint>
 
@@ -29,9 +30,9 @@ inline constexpr int kMaxMaterials = 8;
 constexpr Flag flag_type(Flag f) { return f & kTypeMask; }
 constexpr int flag_material(Flag f) { return f >> kMaterialShift; }
 constexpr Flag solid_flag(int material) { return Flag(kSolid | (material << kMaterialShift)); }
-/// Bits that put a cell on the static special list: all but the per-step forced bit and the sponge
-/// bit (a sponge cell with no other bit is relaxed by the bulk kernel, one with the forced bit by the
-/// forced-list pass).
-constexpr bool is_static_special(Flag f) { return (f & Flag(~(kForced | kSponge))) != 0; }
+/// Bits that put a cell on the static special list: all but the per-step forced bit, the sponge bit
+/// and the near-solid bit (a cell with only those is updated by the bulk kernel, or with the forced
+/// bit by the forced-list pass).
+constexpr bool is_static_special(Flag f) { return (f & Flag(~(kForced | kSponge | kNearSolid))) != 0; }
 
 }  // namespace gyro::lbm

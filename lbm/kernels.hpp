@@ -2,11 +2,11 @@
 /// lbm/kernels.hpp — the per-cell kernels of one LBM step, as trivially copyable functors that the
 /// core backend launches (AMReX/Oceananigans habit). No virtual calls, exceptions or containers.
 ///
-///   BulkStep     cells whose flag byte is 0 or only the sponge bit, every row but its two x ends: y/z
-///                wrap is resolved once per row, x neighbours are n ± 1, so the host backend vectorizes
-///                it with contiguous loads;
-///   SpecialStep  the sparse list of every other non-solid cell (x ends of the rows, bounce-back links,
-///                open far-field faces, sparse forces; the sponge too where a cell is also one of these);
+///   BulkStep     cells whose flag byte holds nothing but the sponge and near-solid bits, every row but
+///                its two x ends: y/z wrap is resolved once per row, x neighbours are n ± 1, so the host
+///                backend vectorizes it with contiguous loads;
+///   SpecialStep  the sparse list of every other non-solid cell (x ends of the rows, open far-field
+///                faces, sparse forces; the sponge and wall links too where a cell is also one of these);
 ///   FacePrepass  macroscopic state next to each open face, read before the step (zero-gradient and
 ///                density extrapolation);
 ///   read_cell    pre-collision populations of any cell (sampling, diagnostics), walls included;
@@ -38,8 +38,8 @@ struct OpenFaces {
   float rho_inf = 1.0f;
   float u_inf[3] = {0, 0, 0};
   float* state = nullptr;  // 4 floats (ρ, ux, uy, uz) per face cell, written by FacePrepass
-  const float* profile =
-      nullptr;  // optional 3 floats per face cell added to u∞ on Inflow and Equilibrium faces
+  // optional 3 floats per face cell added to u∞ on Inflow and Equilibrium faces
+  const float* profile = nullptr;
   Index offset[6] = {0, 0, 0, 0, 0, 0};  // start of each face's plane in state/profile (in cells)
   bool any = false;
 
@@ -100,29 +100,17 @@ struct SparseForces {
 };
 
 /// Pre-collision populations of cell (i, j, k) at a step of parity Odd, with wrap; the populations
-/// that come back from walls are the ones LinkPrepass left in links.incoming.
+/// that come back from walls are in place once LinkPrepass has run (links.hpp).
 template <class L, bool Odd>
-inline void read_cell(const float* f, const Flag* flags, const Grid& g, const WallLinks& links, int i, int j,
-                      int k, float (&fs)[L::Q]) {
+inline void read_cell(const float* f, const Grid& g, int i, int j, int k, float (&fs)[L::Q]) {
   const Index N = g.n_cells;
   const Index n = g.linear(i, j, k);
-  const bool near = (flags[n] & kNearSolid) != 0;
-  const float* in = nullptr;
-  if (near) {
-    const Index m = links.find(n);
-    if (m >= 0) in = links.incoming + m * L::Q;
-  }
   fs[0] = f[n];
   GYRO_UNROLL
   for (int q = 1; q < L::Q; q += 2) {
-    const int cx = L::cx(q), cy = L::cy(q), cz = L::cz(q);
-    const Index np = g.neighbour(i, j, k, cx, cy, cz);
+    const Index np = g.neighbour(i, j, k, L::cx(q), L::cy(q), L::cz(q));
     fs[q] = f[own_slot<Odd>(q) * N + n];
     fs[q + 1] = f[nb_slot<Odd>(q) * N + np];
-    if (in) {
-      if (flag_type(flags[np]) == kSolid) fs[q + 1] = in[q];  // link q ends in a wall
-      if (flag_type(flags[g.neighbour(i, j, k, -cx, -cy, -cz)]) == kSolid) fs[q] = in[q + 1];
-    }
   }
 }
 
@@ -215,7 +203,9 @@ struct BulkStep {
       GYRO_UNROLL
       for (int q = 0; q < L::Q; ++q) fs[q] += sigma * (sponge.feq[q] - fs[q]);
     }
-    if ((fl & Flag(~kSponge)) == 0) {  // becomes masked stores: a skipped cell's slots stay as they are
+    // near-solid cells too: their wall populations are in place (LinkPrepass). Becomes masked stores:
+    // a skipped cell's slots stay as they are
+    if ((fl & Flag(~(kSponge | kNearSolid))) == 0) {
       f[n] = fs[0];
       GYRO_UNROLL
       for (int q = 1; q < L::Q; q += 2) {
@@ -239,7 +229,6 @@ struct SpecialStep {
   bool forced_list;
   Grid g;
   CollisionParams p;
-  WallLinks links;
   OpenFaces open;
   Sponge<L> sponge;
   SparseForces sparse;
@@ -252,9 +241,8 @@ struct SpecialStep {
     int i, j, k;
     g.coords(n, i, j, k);
     float fs[L::Q];
-    read_cell<L, Odd>(f, flags, g, links, i, j, k, fs);
 
-    if (flag_type(fl) == kOpen) {
+    if (flag_type(fl) == kOpen) {  // an open cell sends equilibrium populations; it reads nothing
       Index plane = 0;
       const int face = open.face_of(g, i, j, k, plane);
       float rho = open.rho_inf, ux = open.u_inf[0], uy = open.u_inf[1], uz = open.u_inf[2];
@@ -277,6 +265,8 @@ struct SpecialStep {
       write_cell<L, Odd>(f, g, i, j, k, fs);
       return;
     }
+
+    read_cell<L, Odd>(f, g, i, j, k, fs);
 
     float fx = p.force[0], fy = p.force[1], fz = p.force[2];
     if (fl & kForced) {
@@ -307,7 +297,6 @@ struct FacePrepass {
   const Flag* flags;
   const Index* entries;
   Grid g;
-  WallLinks links;
   OpenFaces open;
   float force[3];
 
@@ -330,7 +319,7 @@ struct FacePrepass {
     // one cell inwards along every open axis the cell touches
     i = clamp_open(i, g.nx, 0), j = clamp_open(j, g.ny, 1), k = clamp_open(k, g.nz, 2);
     float fs[L::Q];
-    read_cell<L, Odd>(f, flags, g, links, i, j, k, fs);
+    read_cell<L, Odd>(f, g, i, j, k, fs);
     float rho, ux, uy, uz;
     macroscopic<L>(fs, force, rho, ux, uy, uz);
     float* s = open.state + 4 * (open.offset[face] + plane);

@@ -15,8 +15,12 @@
 /// Why a pre-pass: f*_d̄(n) has streamed to n − c_d, whose slot that cell overwrites during the next
 /// step; reading it inside the fused step would race. So LinkPrepass runs after every step (and after
 /// any change of state, geometry or wall motion), while all post-collision values are in place, and
-/// writes the returning population of every wall link into `incoming`; read_cell takes them from
-/// there. The cost is one pass over the near-solid cells.
+/// writes the returning population of every wall link into the slot the next step reads it from: the
+/// solid cell's slot of the pair (returning_slot). No cell but n reads or writes that slot in the next
+/// step (solid cells never store) and no pre-pass reads it, so the pass is race-free and idempotent,
+/// and a near-solid cell then reads its populations like any other: the vectorized bulk kernel takes
+/// it, and the momentum exchange finds f_d̄ in the same slot. The cost is one pass over the near-solid
+/// cells.
 #include "lbm/flags.hpp"
 #include "lbm/grid.hpp"
 #include "lbm/lattice.hpp"
@@ -56,14 +60,11 @@ struct GroundPlane {
 
 /// The wall links of the near-solid cells, as kernels see them.
 struct WallLinks {
-  const Index* cells = nullptr;     // near-solid cells, ascending
-  const float* q = nullptr;         // Q per cell: wall fraction of the link along c_d (solid d only)
-  const float* incoming = nullptr;  // Q per cell: f_d̄ arriving at the cell next step from link d
+  const Index* cells = nullptr;  // near-solid cells, ascending
+  const float* q = nullptr;      // Q per cell: wall fraction of the link along c_d (solid d only)
   Index count = 0;
   GroundPlane ground;
 
-  /// Position of cell n in `cells`, −1 if it is not a near-solid cell.
-  Index find(Index n) const { return find_sorted(cells, count, n); }
   /// q of link d of near-cell m at height k whose solid end has material `mat`.
   float fraction(Index m, int d, int mat, int k, int Q) const {
     if (mat == ground.material) return float(k) - ground.z;
@@ -77,6 +78,13 @@ inline Index post_slot(const Grid& g, int i, int j, int k, Index n, int d) {
   if (d & 1) return Index(nb_slot<Odd>(d)) * g.n_cells + g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d));
   return Index(own_slot<Odd>(d - 1)) * g.n_cells + n;
 }
+/// Address the step after one of parity LastOdd reads f_d̄ of cell n from, for a link d into a wall:
+/// the other slot of the pair at the solid end (odd d), or at n itself (even d: its solid is n − c_d̄).
+/// It is post_slot of the other parity: every step reads and writes the same slots.
+template <class L, bool LastOdd>
+inline Index returning_slot(const Grid& g, int i, int j, int k, Index n, int d) {
+  return post_slot<L, !LastOdd>(g, i, j, k, n, d);
+}
 /// Address of f*_d(n − c_d) after a step of parity Odd: the population that streams into n along c_d.
 template <class L, bool Odd>
 inline Index streamed_in_slot(const Grid& g, int i, int j, int k, Index n, int d) {
@@ -84,25 +92,26 @@ inline Index streamed_in_slot(const Grid& g, int i, int j, int k, Index n, int d
   return Index(own_slot<Odd>(d - 1)) * g.n_cells + g.neighbour(i, j, k, -L::cx(d), -L::cy(d), -L::cz(d));
 }
 
-/// Momentum-exchange weight of link d of near-cell m (cell n at i, j, k) after a step of parity
-/// LastOdd: f*_d + f_d̄ in shifted populations (Ladd 1994), or false if the link does not end in a
-/// solid of `material`.
+/// Momentum-exchange weight of link d of near-solid cell n (at i, j, k) after a step of parity
+/// LastOdd and its LinkPrepass: f*_d + f_d̄ in shifted populations (Ladd 1994), or false if the link
+/// does not end in a solid of `material`.
 template <class L, bool LastOdd>
-inline bool wall_link_exchange(const float* f, const Flag* flags, const WallLinks& links, const Grid& g,
-                               Index m, Index n, int i, int j, int k, int d, int material, double& sum) {
+inline bool wall_link_exchange(const float* f, const Flag* flags, const Grid& g, Index n, int i, int j, int k,
+                               int d, int material, double& sum) {
   const Flag fb = flags[g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d))];
   if (flag_type(fb) != kSolid || flag_material(fb) != material) return false;
-  sum = double(f[post_slot<L, LastOdd>(g, i, j, k, n, d)]) + double(links.incoming[m * L::Q + d]);
+  sum = double(f[post_slot<L, LastOdd>(g, i, j, k, n, d)]) +
+        double(f[returning_slot<L, LastOdd>(g, i, j, k, n, d)]);
   return true;
 }
 
-/// Fills WallLinks::incoming from the state after a step of parity LastOdd.
+/// Writes the returning population of every wall link into its returning_slot, from the state after
+/// a step of parity LastOdd.
 template <class L, bool LastOdd>
 struct LinkPrepass {
-  const float* f;
+  float* f;
   const Flag* flags;
   WallLinks links;
-  float* incoming;
   Grid g;
   WallMotion walls;
 
@@ -132,7 +141,7 @@ struct LinkPrepass {
         const float kappa = (1.0f - 2.0f * q) / (1.0f + 2.0f * q);
         out = fd + kappa * (fb_d - fdb) - (1.0f + kappa) * wall;
       }
-      incoming[m * L::Q + d] = out;
+      f[returning_slot<L, LastOdd>(g, i, j, k, n, d)] = out;
     }
   }
 };

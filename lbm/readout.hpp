@@ -23,7 +23,6 @@ struct MacroKernel {
   const Index* cells;
   float* out;
   Grid g;
-  WallLinks links;
   float force[3];
 
   void operator()(Index m) const {
@@ -36,18 +35,18 @@ struct MacroKernel {
     int i, j, k;
     g.coords(n, i, j, k);
     float fs[L::Q];
-    read_cell<L, Odd>(f, flags, g, links, i, j, k, fs);
+    read_cell<L, Odd>(f, g, i, j, k, fs);
     macroscopic<L>(fs, force, o[0], o[1], o[2], o[3]);
   }
 };
 
 /// δρ = Σ fs of a non-solid cell (pre-collision state, bounce-back applied), in double.
 template <class L, bool Odd>
-inline double cell_drho(const float* f, const Flag* flags, const Grid& g, const WallLinks& links, Index n) {
+inline double cell_drho(const float* f, const Grid& g, Index n) {
   int i, j, k;
   g.coords(n, i, j, k);
   float fs[L::Q];
-  read_cell<L, Odd>(f, flags, g, links, i, j, k, fs);
+  read_cell<L, Odd>(f, g, i, j, k, fs);
   double drho = 0.0;
   for (int q = 0; q < L::Q; ++q) drho += double(fs[q]);
   return drho;
@@ -59,11 +58,10 @@ struct HealthKernel {
   const float* f;
   const Flag* flags;
   Grid g;
-  WallLinks links;
 
   double operator()(Index n) const {
     if (flag_type(flags[n]) == kSolid) return 0.0;
-    const double drho = cell_drho<L, Odd>(f, flags, g, links, n);
+    const double drho = cell_drho<L, Odd>(f, g, n);
     if (!(drho == drho) || std::fabs(drho) > 1e30) return 1e300;
     return std::fabs(drho);
   }
@@ -75,11 +73,10 @@ struct MassKernel {
   const float* f;
   const Flag* flags;
   Grid g;
-  WallLinks links;
 
   double operator()(Index n) const {
     if (flag_type(flags[n]) == kSolid) return 0.0;
-    return 1.0 + cell_drho<L, Odd>(f, flags, g, links, n);
+    return 1.0 + cell_drho<L, Odd>(f, g, n);
   }
 };
 
@@ -101,7 +98,7 @@ struct MomentumExchange {
     g.coords(n, i, j, k);
     for (int d = 1; d < L::Q; ++d) {
       double sum;
-      if (!wall_link_exchange<L, LastOdd>(f, flags, links, g, m, n, i, j, k, d, material, sum)) continue;
+      if (!wall_link_exchange<L, LastOdd>(f, flags, g, n, i, j, k, d, material, sum)) continue;
       const int cx = L::cx(d), cy = L::cy(d), cz = L::cz(d);
       const double q = links.fraction(m, d, material, k, L::Q);
       const double mag = sum + 2.0 * L::w(d);  // the weights' part of f* and f_d̄
@@ -132,7 +129,7 @@ struct CellWallForce {
     float o[3] = {0, 0, 0};
     for (int d = 1; d < L::Q; ++d) {
       double sum;
-      if (!wall_link_exchange<L, LastOdd>(f, flags, links, g, m, n, i, j, k, d, material, sum)) continue;
+      if (!wall_link_exchange<L, LastOdd>(f, flags, g, n, i, j, k, d, material, sum)) continue;
       const float mag = float(sum);
       o[0] += mag * float(L::cx(d)), o[1] += mag * float(L::cy(d)), o[2] += mag * float(L::cz(d));
     }

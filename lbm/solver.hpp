@@ -172,9 +172,14 @@ class Solver {
   void add_sparse_half_force(const Index* cells, std::vector<Macro>& out) const;
   OpenFaces open_faces() const;
   Sponge<L> sponge(const OpenFaces& open) const;
-  /// The wall links for a kernel, recomputed first (LinkPrepass) if the state, the geometry or a
-  /// wall's motion changed since: every step and readout goes through here.
-  WallLinks links() const;
+  /// The populations that come back from the walls put in place (LinkPrepass) if the state, the
+  /// geometry or a wall's motion changed since: every step and readout goes through here first.
+  void refresh_links() const;
+  /// The wall links for a kernel, refreshed first.
+  WallLinks links() const {
+    refresh_links();
+    return link_view();
+  }
   WallLinks link_view() const;  // as they are, without the refresh
   /// Parity of the step that left the state in memory (initialize stores it as an odd one).
   bool last_step_odd() const { return (steps_ % 2) == 0; }
@@ -195,8 +200,7 @@ class Solver {
   core::Buffer<Index, B> near_solid_;
   std::vector<Index> near_host_;  // the same list on the host
   Index near_solid_count_ = 0;
-  core::Buffer<float, B> link_q_;           // Q per near-solid cell
-  mutable core::Buffer<float, B> link_in_;  // Q per near-solid cell
+  core::Buffer<float, B> link_q_;  // Q per near-solid cell
   mutable bool links_stale_ = true;
   std::array<std::function<bool(const std::array<double, 3>&)>, kMaxMaterials> surfaces_{};
   GroundPlane ground_;

@@ -108,22 +108,22 @@ Sponge<L> Solver<L, B>::sponge(const OpenFaces& open) const {
 }
 
 template <class L, class B>
-WallLinks Solver<L, B>::links() const {
+void Solver<L, B>::refresh_links() const {
   if (links_stale_) {
     // the links are a cache of the state: recompute what comes back from the walls (LinkPrepass)
     links_stale_ = false;
     if (near_solid_count_ > 0)
       with_parity(last_step_odd(), [&]<bool LastOdd>() {
-        LinkPrepass<L, LastOdd> k{f_.data(), flags_.data(), link_view(), link_in_.data(), grid_, walls_};
+        // it writes into the populations' wall slots, which hold nothing of the state (links.hpp)
+        LinkPrepass<L, LastOdd> k{f_.data(), flags_.data(), link_view(), grid_, walls_};
         core::for_each_index(B{}, near_solid_count_, k);
       });
   }
-  return link_view();
 }
 
 template <class L, class B>
 WallLinks Solver<L, B>::link_view() const {
-  return WallLinks{near_solid_.data(), link_q_.data(), link_in_.data(), near_solid_count_, ground_};
+  return WallLinks{near_solid_.data(), link_q_.data(), near_solid_count_, ground_};
 }
 
 template <class L, class B>
@@ -155,7 +155,6 @@ void Solver<L, B>::compute_link_fractions(const std::vector<Index>& near) {
   }
   link_q_ = core::Buffer<float, B>(Index(q.size()));
   link_q_.copy_from_host(q.data(), Index(q.size()));
-  link_in_ = core::Buffer<float, B>(Index(q.size()));
 }
 
 template <class L, class B>
@@ -563,6 +562,7 @@ void Solver<L, B>::refill(const std::vector<Index>& cells, const std::vector<Mac
 template <class L, class B>
 void Solver<L, B>::step() {
   if (!geometry_committed_) commit_geometry();
+  refresh_links();  // before the face pre-pass too: it reads the cells next to the faces
   const bool odd = (steps_ % 2) == 1;
   const CollisionParams p = collision_params();
   const OpenFaces open = open_faces();
@@ -574,7 +574,7 @@ void Solver<L, B>::step() {
   if (face_entry_count_ > 0) {
     const Index* entries = face_entries_.data();
     with_parity(odd, [&]<bool Odd>() {
-      FacePrepass<L, Odd> k{f, flags, entries, g, links(), open, {p.force[0], p.force[1], p.force[2]}};
+      FacePrepass<L, Odd> k{f, flags, entries, g, open, {p.force[0], p.force[1], p.force[2]}};
       core::for_each_index(backend, face_entry_count_, k);
     });
   }
@@ -584,7 +584,6 @@ void Solver<L, B>::step() {
   const Index* special = special_.data();
   const Index* forced = forced_cells_.data();
   const Index n_special = special_count_, n_forced = forced_count_;
-  const WallLinks wl = links();
   const bool has_force = p.force[0] != 0.0f || p.force[1] != 0.0f || p.force[2] != 0.0f;
   dispatch(odd, [&]<class Op, bool Les, bool Odd>() {
     // every row, without its two end cells (they wrap in x and take the special path)
@@ -595,9 +594,9 @@ void Solver<L, B>::step() {
     else
       core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, false>{f, flags, g, p, {}});
     core::for_each_index(backend, n_special,
-                         SpecialStep<L, Op, Les, Odd>{f, flags, special, false, g, p, wl, open, sp, sparse});
+                         SpecialStep<L, Op, Les, Odd>{f, flags, special, false, g, p, open, sp, sparse});
     core::for_each_index(backend, n_forced,
-                         SpecialStep<L, Op, Les, Odd>{f, flags, forced, true, g, p, wl, open, sp, sparse});
+                         SpecialStep<L, Op, Les, Odd>{f, flags, forced, true, g, p, open, sp, sparse});
   });
   ++steps_;
   links_stale_ = true;  // recomputed once, by the next step or readout (after any set_ground in between)
@@ -606,14 +605,11 @@ void Solver<L, B>::step() {
 
 template <class L, class B>
 void Solver<L, B>::macroscopic_into(const Index* cells, Index count, float* out) const {
+  refresh_links();
   with_parity((steps_ % 2) == 1, [&]<bool Odd>() {
-    MacroKernel<L, Odd> k{f_.data(),
-                          flags_.data(),
-                          cells,
-                          out,
-                          grid_,
-                          links(),
-                          {uniform_force_[0], uniform_force_[1], uniform_force_[2]}};
+    MacroKernel<L, Odd> k{f_.data(), flags_.data(),
+                          cells,     out,
+                          grid_,     {uniform_force_[0], uniform_force_[1], uniform_force_[2]}};
     core::for_each_index(B{}, count, k);
   });
 }
@@ -770,16 +766,17 @@ typename Solver<L, B>::GroundLoads Solver<L, B>::ground_loads() const {
 
 template <class L, class B>
 double Solver<L, B>::total_mass() const {
+  refresh_links();
   return with_parity((steps_ % 2) == 1, [&]<bool Odd>() {
-    return core::reduce_sum(B{}, grid_.n_cells, MassKernel<L, Odd>{f_.data(), flags_.data(), grid_, links()});
+    return core::reduce_sum(B{}, grid_.n_cells, MassKernel<L, Odd>{f_.data(), flags_.data(), grid_});
   });
 }
 
 template <class L, class B>
 void Solver<L, B>::check_health() const {
+  refresh_links();
   const double worst = with_parity((steps_ % 2) == 1, [&]<bool Odd>() {
-    return core::reduce_max(B{}, grid_.n_cells,
-                            HealthKernel<L, Odd>{f_.data(), flags_.data(), grid_, links()});
+    return core::reduce_max(B{}, grid_.n_cells, HealthKernel<L, Odd>{f_.data(), flags_.data(), grid_});
   });
   const double band = std::min(1.0 - cfg_.watchdog_rho_min, cfg_.watchdog_rho_max - 1.0);
   if (worst <= band) return;
