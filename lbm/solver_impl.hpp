@@ -250,7 +250,16 @@ void Solver<L, B>::commit_geometry() {
     const int a = f / 2;
     const Index plane = a == 0 ? Index(g.ny) * g.nz : (a == 1 ? Index(g.nx) * g.nz : Index(g.nx) * g.ny);
     if (cfg_.faces[f] != FaceKind::Equilibrium)
-      for (Index p = 0; p < plane; ++p) entries.push_back((p << 3) | f);
+      for (Index p = 0; p < plane; ++p) {
+        int x[3];
+        const int b1 = a == 0 ? 1 : 0, b2 = a == 2 ? 1 : 2;
+        x[a] = (f & 1) ? n[a] - 1 : 0;
+        x[b1] = int(p % n[b1]), x[b2] = int(p / n[b1]);
+        // a solid face cell (the ground's layers, a body) sends nothing: no state to read for it; the
+        // list is rebuilt here whenever the geometry changes
+        if (flag_type(flags_host_[std::size_t(g.linear(x[0], x[1], x[2]))]) == kSolid) continue;
+        entries.push_back((p << 3) | f);
+      }
     offset += plane;
   }
   if (offset != face_cells_) {
