@@ -19,8 +19,10 @@
 /// solid cell's slot of the pair (returning_slot). No cell but n reads or writes that slot in the next
 /// step (solid cells never store) and no pre-pass reads it, so the pass is race-free and idempotent,
 /// and a near-solid cell then reads its populations like any other: the vectorized bulk kernel takes
-/// it, and the momentum exchange finds f_d̄ in the same slot. The cost is one pass over the near-solid
-/// cells.
+/// it, and the momentum exchange finds f_d̄ in the same slot. The cost is one pass over a table of the
+/// wall links, built when the geometry is committed (no flag reads, no neighbour search per step).
+#include <cstdint>
+
 #include "lbm/flags.hpp"
 #include "lbm/grid.hpp"
 #include "lbm/lattice.hpp"
@@ -105,44 +107,54 @@ inline bool wall_link_exchange(const float* f, const Flag* flags, const Grid& g,
   return true;
 }
 
+/// One wall link, resolved when the geometry is committed, so that the pre-pass reads no flags and
+/// finds no neighbours: a link from fluid cell n along c_d into a solid.
+struct WallLink {
+  Index n;       // the fluid cell
+  Index ahead;   // n + c_d, the solid end (with wrap)
+  Index behind;  // n − c_d (with wrap)
+  std::int32_t i, j, k;
+  std::int16_t d, material;
+  float q;           // wall fraction along c_d (a body's; the ground's follows from k and z_g)
+  std::int32_t gap;  // 1 where n − c_d is solid too: the link falls back to half-way
+};
+
+/// Address of the post-collision f_d of cell n after a step of parity Odd, `along` = n + c_d (the
+/// table's form of post_slot).
+template <bool Odd>
+inline Index post_slot_of(Index N, Index n, Index along, int d) {
+  return (d & 1) ? Index(nb_slot<Odd>(d)) * N + along : Index(own_slot<Odd>(d - 1)) * N + n;
+}
+
 /// Writes the returning population of every wall link into its returning_slot, from the state after
-/// a step of parity LastOdd.
+/// a step of parity LastOdd, one link per index. The table is sorted by direction, then cell, so
+/// that neighbouring indices touch neighbouring addresses of one slot array.
 template <class L, bool LastOdd>
 struct LinkPrepass {
   float* f;
-  const Flag* flags;
-  WallLinks links;
-  Grid g;
+  const WallLink* table;
+  Index N;
+  GroundPlane ground;
   WallMotion walls;
 
   void operator()(Index m) const {
-    const Index n = links.cells[m];
-    int i, j, k;
-    g.coords(n, i, j, k);
-    for (int d = 1; d < L::Q; ++d) {
-      const int cx = L::cx(d), cy = L::cy(d), cz = L::cz(d);
-      const Flag fb = flags[g.neighbour(i, j, k, cx, cy, cz)];
-      if (flag_type(fb) != kSolid) continue;
-      const int mat = flag_material(fb);
-      float q = links.fraction(m, d, mat, k, L::Q);
-      q = q < 1e-3f ? 1e-3f : (q > 1.0f ? 1.0f : q);
-      const float cu =
-          walls.c_dot_u(mat, float(cx), float(cy), float(cz), i + q * cx, j + q * cy, k + q * cz);
-      const float wall = 6.0f * L::w(d) * cu;
-      const float fd = f[post_slot<L, LastOdd>(g, i, j, k, n, d)];
-      const Flag behind = flags[g.neighbour(i, j, k, -cx, -cy, -cz)];
-      float out;
-      if (flag_type(behind) == kSolid) {
-        out = fd - wall;  // one-cell gap: half-way
-      } else {
-        const int db = (d & 1) ? d + 1 : d - 1;
-        const float fdb = f[post_slot<L, LastOdd>(g, i, j, k, n, db)];
-        const float fb_d = f[streamed_in_slot<L, LastOdd>(g, i, j, k, n, d)];
-        const float kappa = (1.0f - 2.0f * q) / (1.0f + 2.0f * q);
-        out = fd + kappa * (fb_d - fdb) - (1.0f + kappa) * wall;
-      }
-      f[returning_slot<L, LastOdd>(g, i, j, k, n, d)] = out;
+    const WallLink l = table[m];
+    const int d = l.d, mat = l.material;
+    const int db = (d & 1) ? d + 1 : d - 1;
+    const float cx = float(L::cx(d)), cy = float(L::cy(d)), cz = float(L::cz(d));
+    float q = mat == ground.material ? float(l.k) - ground.z : l.q;
+    q = q < 1e-3f ? 1e-3f : (q > 1.0f ? 1.0f : q);
+    const float cu = walls.c_dot_u(mat, cx, cy, cz, l.i + q * cx, l.j + q * cy, l.k + q * cz);
+    const float wall = 6.0f * L::w(d) * cu;
+    const float fd = f[post_slot_of<LastOdd>(N, l.n, l.ahead, d)];
+    float out = fd - wall;  // one-cell gap: half-way
+    if (!l.gap) {
+      const float fdb = f[post_slot_of<LastOdd>(N, l.n, l.behind, db)];
+      const float fb_d = f[post_slot_of<LastOdd>(N, l.behind, l.n, d)];  // f*_d(n − c_d)
+      const float kappa = (1.0f - 2.0f * q) / (1.0f + 2.0f * q);
+      out = fd + kappa * (fb_d - fdb) - (1.0f + kappa) * wall;
     }
+    f[post_slot_of<!LastOdd>(N, l.n, l.ahead, d)] = out;  // returning_slot
   }
 };
 

@@ -200,7 +200,9 @@ class Solver {
   core::Buffer<Index, B> near_solid_;
   std::vector<Index> near_host_;  // the same list on the host
   Index near_solid_count_ = 0;
-  core::Buffer<float, B> link_q_;  // Q per near-solid cell
+  core::Buffer<float, B> link_q_;         // Q per near-solid cell
+  core::Buffer<WallLink, B> wall_links_;  // every wall link, for the pre-pass
+  Index wall_link_count_ = 0;
   mutable bool links_stale_ = true;
   std::array<std::function<bool(const std::array<double, 3>&)>, kMaxMaterials> surfaces_{};
   GroundPlane ground_;

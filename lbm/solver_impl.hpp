@@ -112,11 +112,11 @@ void Solver<L, B>::refresh_links() const {
   if (links_stale_) {
     // the links are a cache of the state: recompute what comes back from the walls (LinkPrepass)
     links_stale_ = false;
-    if (near_solid_count_ > 0)
+    if (wall_link_count_ > 0)
       with_parity(last_step_odd(), [&]<bool LastOdd>() {
         // it writes into the populations' wall slots, which hold nothing of the state (links.hpp)
-        LinkPrepass<L, LastOdd> k{f_.data(), flags_.data(), link_view(), grid_, walls_};
-        core::for_each_index(B{}, near_solid_count_, k);
+        LinkPrepass<L, LastOdd> k{f_.data(), wall_links_.data(), grid_.n_cells, ground_, walls_};
+        core::for_each_index(B{}, wall_link_count_, k);
       });
   }
 }
@@ -130,12 +130,18 @@ template <class L, class B>
 void Solver<L, B>::compute_link_fractions(const std::vector<Index>& near) {
   const Grid& g = grid_;
   std::vector<float> q(near.size() * L::Q, 0.5f);
+  std::vector<WallLink> table;
   for (std::size_t m = 0; m < near.size(); ++m) {
     int i, j, k;
     g.coords(near[m], i, j, k);
     for (int d = 1; d < L::Q; ++d) {
-      const Flag fb = flags_host_[std::size_t(g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d)))];
+      const Index ahead = g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d));
+      const Flag fb = flags_host_[std::size_t(ahead)];
       if (flag_type(fb) != kSolid) continue;
+      const Index behind = g.neighbour(i, j, k, -L::cx(d), -L::cy(d), -L::cz(d));
+      const int gap = flag_type(flags_host_[std::size_t(behind)]) == kSolid;
+      table.push_back(
+          {near[m], ahead, behind, i, j, k, std::int16_t(d), std::int16_t(flag_material(fb)), 0.5f, gap});
       const auto& inside = surfaces_[std::size_t(flag_material(fb))];
       if (!inside) continue;
       // bisection on t in (0, 1] for the first point inside along x_n + t c_d (x_n is outside)
@@ -151,10 +157,17 @@ void Solver<L, B>::compute_link_fractions(const std::vector<Index>& near) {
         (inside(at(mid)) ? hi : lo) = mid;
       }
       q[m * L::Q + std::size_t(d)] = float(0.5 * (lo + hi));
+      table.back().q = q[m * L::Q + std::size_t(d)];
     }
   }
   link_q_ = core::Buffer<float, B>(Index(q.size()));
   link_q_.copy_from_host(q.data(), Index(q.size()));
+  // by direction, then cell: neighbouring links of the pre-pass touch neighbouring addresses
+  std::sort(table.begin(), table.end(),
+            [](const WallLink& a, const WallLink& b) { return a.d != b.d ? a.d < b.d : a.n < b.n; });
+  wall_link_count_ = Index(table.size());
+  wall_links_ = core::Buffer<WallLink, B>(wall_link_count_);
+  wall_links_.copy_from_host(table.data(), wall_link_count_);
 }
 
 template <class L, class B>
