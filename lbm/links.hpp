@@ -74,11 +74,16 @@ struct WallLinks {
   }
 };
 
-/// Address of the post-collision f_d of cell n after a step of parity Odd (see streaming.hpp).
+/// Address of the post-collision f_d of cell n after a step of parity Odd, `along` = n + c_d (see
+/// streaming.hpp).
+template <bool Odd>
+inline Index post_slot_of(Index N, Index n, Index along, int d) {
+  return (d & 1) ? Index(nb_slot<Odd>(d)) * N + along : Index(own_slot<Odd>(d - 1)) * N + n;
+}
+/// The same with the neighbour found from the cell's coordinates.
 template <class L, bool Odd>
 inline Index post_slot(const Grid& g, int i, int j, int k, Index n, int d) {
-  if (d & 1) return Index(nb_slot<Odd>(d)) * g.n_cells + g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d));
-  return Index(own_slot<Odd>(d - 1)) * g.n_cells + n;
+  return post_slot_of<Odd>(g.n_cells, n, g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d)), d);
 }
 /// Address the step after one of parity LastOdd reads f_d̄ of cell n from, for a link d into a wall:
 /// the other slot of the pair at the solid end (odd d), or at n itself (even d: its solid is n − c_d̄).
@@ -86,12 +91,6 @@ inline Index post_slot(const Grid& g, int i, int j, int k, Index n, int d) {
 template <class L, bool LastOdd>
 inline Index returning_slot(const Grid& g, int i, int j, int k, Index n, int d) {
   return post_slot<L, !LastOdd>(g, i, j, k, n, d);
-}
-/// Address of f*_d(n − c_d) after a step of parity Odd: the population that streams into n along c_d.
-template <class L, bool Odd>
-inline Index streamed_in_slot(const Grid& g, int i, int j, int k, Index n, int d) {
-  if (d & 1) return Index(nb_slot<Odd>(d)) * g.n_cells + n;
-  return Index(own_slot<Odd>(d - 1)) * g.n_cells + g.neighbour(i, j, k, -L::cx(d), -L::cy(d), -L::cz(d));
 }
 
 /// Momentum-exchange weight of link d of near-solid cell n (at i, j, k) after a step of parity
@@ -118,13 +117,6 @@ struct WallLink {
   float q;           // wall fraction along c_d (a body's; the ground's follows from k and z_g)
   std::int32_t gap;  // 1 where n − c_d is solid too: the link falls back to half-way
 };
-
-/// Address of the post-collision f_d of cell n after a step of parity Odd, `along` = n + c_d (the
-/// table's form of post_slot).
-template <bool Odd>
-inline Index post_slot_of(Index N, Index n, Index along, int d) {
-  return (d & 1) ? Index(nb_slot<Odd>(d)) * N + along : Index(own_slot<Odd>(d - 1)) * N + n;
-}
 
 /// Writes the returning population of every wall link into its returning_slot, from the state after
 /// a step of parity LastOdd, one link per index. The table is sorted by direction, then cell, so
