@@ -75,6 +75,43 @@ void for_each_cell(B, Box3 b, F f) {
   }
 }
 
+/// For every row (j, k) of the box, even where its i range is empty: ends.begin(j, k), then f(i, j, k)
+/// along the row as for_each_cell does, then ends(j, k). On the host in one pass, while the row's data
+/// are in cache (the ends of a row that wraps cannot join its vectorized loop, and a pass of their own
+/// would miss the cache on every one of their strided accesses); on a device as three kernels in that
+/// order.
+template <class B, class F, class E>
+void for_each_cell_with_row_ends(B, Box3 b, F f, E ends) {
+  const int i0 = b.lo[0], i1 = b.hi[0], j0 = b.lo[1], j1 = b.hi[1], k0 = b.lo[2], k1 = b.hi[2];
+  if (j1 <= j0 || k1 <= k0) return;
+  if constexpr (B::on_device) {
+#pragma omp target teams distribute parallel for collapse(2)
+    for (int k = k0; k < k1; ++k)
+      for (int j = j0; j < j1; ++j) ends.begin(j, k);
+    for_each_cell(B{}, b, f);
+#pragma omp target teams distribute parallel for collapse(2)
+    for (int k = k0; k < k1; ++k)
+      for (int j = j0; j < j1; ++j) ends(j, k);
+  } else {
+#pragma omp parallel
+    {
+      const F fl = f;  // thread-local copies, as in for_each_cell
+      const E el = ends;
+      // rows dealt out 16 at a time: whole blocks of the box (the ground's solid layers, which store
+      // nothing) are cheaper than fluid, and one contiguous share per thread left one thread idle for
+      // a sixth of the step in the aircraft-frame benchmark
+#pragma omp for collapse(2) schedule(static, 16)
+      for (int k = k0; k < k1; ++k)
+        for (int j = j0; j < j1; ++j) {
+          el.begin(j, k);
+#pragma omp simd
+          for (int i = i0; i < i1; ++i) fl(i, j, k);
+          el(j, k);
+        }
+    }
+  }
+}
+
 template <class B, class F>
 void for_each_cell(B b, Extent3 e, F f) {
   for_each_cell(b, Box3{{0, 0, 0}, {e.nx, e.ny, e.nz}}, f);

@@ -8,14 +8,16 @@
 ///             for a non-solid cell bit 5 marks the sponge layer
 /// A cell whose byte is 0 is plain interior fluid and takes the vectorized bulk path, as does a fluid
 /// cell whose only bits are the sponge bit (the bulk kernel relaxes it) and the near-solid bit (its
-/// wall populations are put in place before the step, lbm/links.hpp); every other non-solid cell is
-/// on the sparse "special" list and takes the general path.
+/// wall populations are put in place before the step, lbm/links.hpp). The x-edge cells are done by
+/// the row-end kernel right after their row; every other non-solid cell is on the sparse "special"
+/// list and takes the general path.
 #include <cstdint>
 
 namespace gyro::lbm {
 
 using Flag = std::uint8_t;
 
+inline constexpr Flag kNoFlags = 0x00;
 inline constexpr Flag kTypeMask = 0x03;
 inline constexpr Flag kFluid = 0x00;
 inline constexpr Flag kSolid = 0x01;
@@ -30,9 +32,12 @@ inline constexpr int kMaxMaterials = 8;
 constexpr Flag flag_type(Flag f) { return f & kTypeMask; }
 constexpr int flag_material(Flag f) { return f >> kMaterialShift; }
 constexpr Flag solid_flag(int material) { return Flag(kSolid | (material << kMaterialShift)); }
-/// Bits that put a cell on the static special list: all but the per-step forced bit, the sponge bit
-/// and the near-solid bit (a cell with only those is updated by the bulk kernel, or with the forced
-/// bit by the forced-list pass).
-constexpr bool is_static_special(Flag f) { return (f & Flag(~(kForced | kSponge | kNearSolid))) != 0; }
+/// Bits that keep a cell from the collide-and-store path of the bulk and row-end kernels: all but the
+/// per-step forced bit, the sponge bit, the near-solid bit and the x-edge bit (a cell with only those
+/// is updated by the bulk kernel or the row-end kernel, or with the forced bit by the forced-list
+/// pass). The static special list holds such cells that are not on an x edge.
+constexpr bool is_static_special(Flag f) {
+  return (f & Flag(~(kForced | kSponge | kNearSolid | kEdge))) != 0;
+}
 
 }  // namespace gyro::lbm

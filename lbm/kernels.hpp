@@ -5,8 +5,10 @@
 ///   BulkStep     cells whose flag byte holds nothing but the sponge and near-solid bits, every row but
 ///                its two x ends: y/z wrap is resolved once per row, x neighbours are n ± 1, so the host
 ///                backend vectorizes it with contiguous loads;
-///   SpecialStep  the sparse list of every other non-solid cell (x ends of the rows, open far-field
-///                faces, sparse forces; the sponge and wall links too where a cell is also one of these);
+///   RowEndStep   the two x ends of each row, right after the row's bulk loop (the bulk's update with
+///                the x wrap, or an open cell's equilibrium);
+///   SpecialStep  the sparse list of every other non-solid cell (open far-field faces off the x ends,
+///                sparse forces; the sponge and wall links too where a cell is also one of these);
 ///   FacePrepass  macroscopic state next to each open face, read before the step (zero-gradient and
 ///                density extrapolation);
 ///   read_cell    pre-collision populations of any cell (sampling, diagnostics), walls included;
@@ -160,7 +162,7 @@ inline void macroscopic(const float (&fs)[L::Q], const float* force, float& rho,
 /// Plain fluid, vectorized on the host. It runs over every row of the lattice but for the two end
 /// cells of each x row: along y and z the neighbour rows are found with periodic wrap once per row
 /// (offsets constant along the row), along x the neighbours are n ± 1 with no wrap, so every access
-/// is affine in i and GCC emits contiguous vector loads. The x-end cells are on the special list.
+/// is affine in i and GCC emits contiguous vector loads. RowEndStep does the x-end cells.
 /// Every cell of the box is loaded and collided; cells with any flag bit set (solid or special) are
 /// not stored (masked stores), and SpecialStep updates them. Loading their slots is harmless: in
 /// esoteric pull no other cell touches them in this step.
@@ -177,7 +179,38 @@ struct BulkStep {
   CollisionParams p;
   Sponge<L> sponge;
 
-  GYRO_INLINE void operator()(int i, int j, int k) const {
+  GYRO_INLINE void operator()(int i, int j, int k) const { update(i, j, k, g.ox, -g.ox, kNoFlags); }
+
+  /// Offsets of a cell's neighbours along ±x, ±y, ±z (periodic wrap resolved by the caller). A plain
+  /// struct and not a `[&]` lambda: with the by-reference lambda inside the target region, clang's
+  /// OpenMP offload to the x86_64 host device computed wrong populations (57 tests failed, e.g. a 2 %
+  /// mass change in a periodic box) while the host build was right.
+  struct Neighbours {
+    Index xp, xm, yp, ym, zp, zm;
+    GYRO_INLINE Index of(Index n, int q) const {
+      return n + (L::cx(q) > 0 ? xp : (L::cx(q) < 0 ? xm : 0)) +
+             (L::cy(q) > 0 ? yp : (L::cy(q) < 0 ? ym : 0)) + (L::cz(q) > 0 ? zp : (L::cz(q) < 0 ? zm : 0));
+    }
+  };
+
+  /// Pre-collision populations of cell n, `nb` its neighbours' offsets.
+  GYRO_INLINE void load(Index n, Neighbours nb, float (&fs)[L::Q]) const {
+    const Index N = g.n_cells;
+    fs[0] = f[n];
+    GYRO_UNROLL
+    for (int q = 1; q < L::Q; q += 2) {
+      fs[q] = f[own_slot<Odd>(q) * N + n];
+      fs[q + 1] = f[nb_slot<Odd>(q) * N + nb.of(n, q)];
+    }
+  }
+  /// The same for cell (i, j, k) off the y and z faces' edges, whose neighbours need no wrap.
+  GYRO_INLINE void load_inner(int i, int j, int k, float (&fs)[L::Q]) const {
+    load(g.linear(i, j, k), Neighbours{g.ox, -g.ox, g.oy, -g.oy, g.oz, -g.oz}, fs);
+  }
+
+  /// One cell, its x neighbours at n + xp and n + xm; stored if it has no flag bit beyond `allowed`
+  /// and the sponge and near-solid bits.
+  GYRO_INLINE void update(int i, int j, int k, Index xp, Index xm, Flag allowed) const {
     const Index N = g.n_cells;
     const Index n = g.linear(i, j, k);
     // row offsets for c_y = ±1 and c_z = ±1, with periodic wrap (0 for a dimension of size 1)
@@ -185,15 +218,9 @@ struct BulkStep {
                 ym = j == 0 ? Index(g.ny - 1) * g.oy : -g.oy;
     const Index zp = k == g.nz - 1 ? -Index(g.nz - 1) * g.oz : g.oz,
                 zm = k == 0 ? Index(g.nz - 1) * g.oz : -g.oz;
+    const Neighbours nb{xp, xm, yp, ym, zp, zm};
     float fs[L::Q];
-    fs[0] = f[n];
-    GYRO_UNROLL
-    for (int q = 1; q < L::Q; q += 2) {
-      const Index np = n + L::cx(q) * g.ox + (L::cy(q) > 0 ? yp : (L::cy(q) < 0 ? ym : 0)) +
-                       (L::cz(q) > 0 ? zp : (L::cz(q) < 0 ? zm : 0));
-      fs[q] = f[own_slot<Odd>(q) * N + n];
-      fs[q + 1] = f[nb_slot<Odd>(q) * N + np];
-    }
+    load(n, nb, fs);
     collide<L, Op, Les, Force>(fs, p, p.force[0], p.force[1], p.force[2]);
     const Flag fl = flags[n];
     if constexpr (Force) {
@@ -205,16 +232,88 @@ struct BulkStep {
     }
     // near-solid cells too: their wall populations are in place (LinkPrepass). Becomes masked stores:
     // a skipped cell's slots stay as they are
-    if ((fl & Flag(~(kSponge | kNearSolid))) == 0) {
+    if ((fl & Flag(~(kSponge | kNearSolid | allowed))) == 0) {
       f[n] = fs[0];
       GYRO_UNROLL
       for (int q = 1; q < L::Q; q += 2) {
-        const Index np = n + L::cx(q) * g.ox + (L::cy(q) > 0 ? yp : (L::cy(q) < 0 ? ym : 0)) +
-                         (L::cz(q) > 0 ? zp : (L::cz(q) < 0 ? zm : 0));
-        f[nb_slot<Odd>(q) * N + np] = fs[q];
+        f[nb_slot<Odd>(q) * N + nb.of(n, q)] = fs[q];
         f[own_slot<Odd>(q) * N + n] = fs[q + 1];
       }
     }
+  }
+};
+
+/// The equilibrium populations an open cell sends: (ρ, u) from its face's kind, the face state that
+/// FacePrepass left and the face's profile.
+inline void open_cell_state(const OpenFaces& open, const Grid& g, int i, int j, int k, const float* force,
+                            float& rho, float& ux, float& uy, float& uz) {
+  Index plane = 0;
+  const int face = open.face_of(g, i, j, k, plane);
+  rho = open.rho_inf, ux = open.u_inf[0], uy = open.u_inf[1], uz = open.u_inf[2];
+  if (face < 0) return;
+  const float* s = open.state + 4 * (open.offset[face] + plane);
+  const float* pr = open.profile ? open.profile + 3 * (open.offset[face] + plane) : nullptr;
+  if (open.kind[face] == int(FaceKind::Outflow)) {
+    // zero gradient of u from the inner cell. The populations written here are post-collision
+    // ones; the inner cell's carry u + F/(2ρ) after its collision (Guo), so the face matches
+    // that — without the term an accelerating frame lags at the faces
+    const float half = 0.5f / rho;
+    ux = s[1] + force[0] * half, uy = s[2] + force[1] * half, uz = s[3] + force[2] * half;
+  } else {
+    // Inflow: ρ from the inner cell; Equilibrium: ρ∞. Both: u∞ + the face's profile
+    if (open.kind[face] == int(FaceKind::Inflow)) rho = s[0];
+    if (pr) ux += pr[0], uy += pr[1], uz += pr[2];
+  }
+}
+
+/// The two x ends of each row (its first and last cell, whose x neighbours wrap), run right after
+/// the row's bulk loop while the row is in cache (core::for_each_cell_then_row_ends): plain fluid as
+/// the bulk does it, with the x wrap resolved per row; open cells write their face's equilibrium.
+/// Forced fluid end cells are left to the forced-list pass.
+template <class L, class Op, bool Les, bool Odd, bool Force>
+struct RowEndStep {
+  BulkStep<L, Op, Les, Odd, Force> bulk;
+  OpenFaces open;
+  int x_state = 0;  // bit f (x− 0, x+ 1): the face state of x face f is found here, not by FacePrepass
+
+  /// Before the row's bulk loop, while the cell one in from each x end still holds its pre-step
+  /// populations (no other cell touches them in esoteric pull): the state the x faces' open cells
+  /// read, as FacePrepass finds it, for the rows off the faces' edges (those stay with FacePrepass:
+  /// their inner cell lies in another row). Solid face cells get none, as in FacePrepass.
+  void begin(int j, int k) const {
+    const Grid& g = bulk.g;
+    if (x_state == 0 || j < 1 || j > g.ny - 2 || k < 1 || k > g.nz - 2) return;
+    for (int face = 0; face < 2; ++face) {
+      if (!(x_state & (1 << face))) continue;
+      const int i = face ? g.nx - 1 : 0;
+      if (flag_type(bulk.flags[g.linear(i, j, k)]) == kSolid) continue;
+      float fs[L::Q], rho, ux, uy, uz;
+      bulk.load_inner(face ? g.nx - 2 : 1, j, k, fs);
+      macroscopic<L>(fs, bulk.p.force, rho, ux, uy, uz);
+      float* st = open.state + 4 * (open.offset[face] + j + Index(g.ny) * k);
+      st[0] = rho, st[1] = ux, st[2] = uy, st[3] = uz;
+    }
+  }
+
+  void operator()(int j, int k) const {
+    const Grid& g = bulk.g;
+    if (g.nx < 2) return;
+    const Index wrap = Index(g.nx - 1) * g.ox;
+    end_cell(0, j, k, g.ox, wrap);
+    end_cell(g.nx - 1, j, k, -wrap, -g.ox);
+  }
+  void end_cell(int i, int j, int k, Index xp, Index xm) const {
+    const Grid& g = bulk.g;
+    const Flag fl = bulk.flags[g.linear(i, j, k)];
+    if (flag_type(fl) == kOpen) {
+      float rho, ux, uy, uz, fs[L::Q];
+      open_cell_state(open, g, i, j, k, bulk.p.force, rho, ux, uy, uz);
+      equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
+      write_cell<L, Odd>(bulk.f, g, i, j, k, fs);
+      return;
+    }
+    if (flag_type(fl) == kSolid) return;
+    bulk.update(i, j, k, xp, xm, kEdge);
   }
 };
 
@@ -243,24 +342,8 @@ struct SpecialStep {
     float fs[L::Q];
 
     if (flag_type(fl) == kOpen) {  // an open cell sends equilibrium populations; it reads nothing
-      Index plane = 0;
-      const int face = open.face_of(g, i, j, k, plane);
-      float rho = open.rho_inf, ux = open.u_inf[0], uy = open.u_inf[1], uz = open.u_inf[2];
-      if (face >= 0) {
-        const float* s = open.state + 4 * (open.offset[face] + plane);
-        const float* pr = open.profile ? open.profile + 3 * (open.offset[face] + plane) : nullptr;
-        if (open.kind[face] == int(FaceKind::Outflow)) {
-          // zero gradient of u from the inner cell. The populations written here are post-collision
-          // ones; the inner cell's carry u + F/(2ρ) after its collision (Guo), so the face matches
-          // that — without the term an accelerating frame lags at the faces
-          const float half = 0.5f / rho;
-          ux = s[1] + p.force[0] * half, uy = s[2] + p.force[1] * half, uz = s[3] + p.force[2] * half;
-        } else {
-          // Inflow: ρ from the inner cell; Equilibrium: ρ∞. Both: u∞ + the face's profile
-          if (open.kind[face] == int(FaceKind::Inflow)) rho = s[0];
-          if (pr) ux += pr[0], uy += pr[1], uz += pr[2];
-        }
-      }
+      float rho, ux, uy, uz;
+      open_cell_state(open, g, i, j, k, p.force, rho, ux, uy, uz);
       equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
       write_cell<L, Odd>(f, g, i, j, k, fs);
       return;

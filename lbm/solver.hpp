@@ -43,6 +43,17 @@ struct BodyLoads {
   std::array<double, 3> moment{0, 0, 0};  // about the reference point
 };
 
+/// Wall-clock seconds spent in each part of the steps since the solver was built (or the last
+/// reset_profile): what the benchmark reports as the boundaries' share of the step. Kernels return
+/// only when done (host and device alike), so each span is the kernel's own time.
+struct StepProfile {
+  double bulk = 0;          // bulk rows and their x ends (row-end kernel, open x-end cells included)
+  double face_prepass = 0;  // the state next to the open faces
+  double link_prepass = 0;  // the populations that come back from the walls (every refresh)
+  double special = 0;       // the special list and the sparse-force list
+  long steps = 0;
+};
+
 struct Macro {
   float rho, ux, uy, uz;
 };
@@ -153,6 +164,8 @@ class Solver {
   /// Watchdog now: throws core::SimulationError naming the step, the first bad cell and its state.
   void check_health() const;
   std::size_t special_cell_count() const { return std::size_t(special_count_); }
+  const StepProfile& profile() const { return profile_; }
+  void reset_profile() { profile_ = {}; }
   std::vector<float> populations_host() const;  // raw storage, for tests
 
   // --- checkpoints (issue 9) --------------------------------------------------------------------
@@ -184,6 +197,15 @@ class Solver {
   /// Parity of the step that left the state in memory (initialize stores it as an odd one).
   bool last_step_odd() const { return (steps_ % 2) == 0; }
   void compute_link_fractions(const std::vector<Index>& near);
+  /// Bit f (x− 0, x+ 1) set where the x face's state is found by the row-end kernel: an open face
+  /// that reads the inner cell (not Equilibrium), with an inner cell one in (nx ≥ 3).
+  int x_face_state_by_rows() const {
+    int bits = 0;
+    for (int f = 0; f < 2; ++f)
+      if (cfg_.faces[f] != FaceKind::Periodic && cfg_.faces[f] != FaceKind::Equilibrium && grid_.nx >= 3)
+        bits |= 1 << f;
+    return bits;
+  }
   void refill(const std::vector<Index>& cells, const std::vector<Macro>& state);
 
   SolverConfig cfg_;
@@ -221,6 +243,7 @@ class Solver {
   std::array<Index, 6> face_offset_{};
   Index face_cells_ = 0;
   bool geometry_committed_ = false;
+  mutable StepProfile profile_;
 };
 
 extern template class Solver<D3Q19, core::Host>;

@@ -3,6 +3,7 @@
 /// per lattice (solver_d3q19.cpp, solver_d3q27.cpp) that instantiates them: the kernels of the two
 /// lattices are the largest compile of the project and build in parallel this way.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 
@@ -12,6 +13,12 @@
 #include "lbm/solver.hpp"
 
 namespace gyro::lbm {
+
+namespace {
+using TimePoint = std::chrono::steady_clock::time_point;
+inline TimePoint now() { return std::chrono::steady_clock::now(); }
+inline double since(TimePoint t0) { return std::chrono::duration<double>(now() - t0).count(); }
+}  // namespace
 
 using core::ConfigError;
 using core::fmt;
@@ -112,12 +119,14 @@ void Solver<L, B>::refresh_links() const {
   if (links_stale_) {
     // the links are a cache of the state: recompute what comes back from the walls (LinkPrepass)
     links_stale_ = false;
+    const TimePoint t0 = now();
     if (wall_link_count_ > 0)
       with_parity(last_step_odd(), [&]<bool LastOdd>() {
         // it writes into the populations' wall slots, which hold nothing of the state (links.hpp)
         LinkPrepass<L, LastOdd> k{f_.data(), wall_links_.data(), grid_.n_cells, ground_, walls_};
         core::for_each_index(B{}, wall_link_count_, k);
       });
+    profile_.link_prepass += since(t0);
   }
 }
 
@@ -235,7 +244,7 @@ void Solver<L, B>::commit_geometry() {
             break;
           }
         }
-        if (is_static_special(fl)) special.push_back(c);
+        if (is_static_special(fl) && !(fl & kEdge)) special.push_back(c);  // the row ends do the edges
         if (fl & kNearSolid) near.push_back(c);
       }
   // the forced bit survives geometry changes
@@ -271,6 +280,10 @@ void Solver<L, B>::commit_geometry() {
         // a solid face cell (the ground's layers, a body) sends nothing: no state to read for it; the
         // list is rebuilt here whenever the geometry changes
         if (flag_type(flags_host_[std::size_t(g.linear(x[0], x[1], x[2]))]) == kSolid) continue;
+        // the x faces off their edges: the row-end kernel finds it (RowEndStep::begin)
+        if (((x_face_state_by_rows() >> f) & 1) && x[1] >= 1 && x[1] <= n[1] - 2 && x[2] >= 1 &&
+            x[2] <= n[2] - 2)
+          continue;
         entries.push_back((p << 3) | f);
       }
     offset += plane;
@@ -593,6 +606,7 @@ void Solver<L, B>::step() {
   const Flag* flags = flags_.data();
   const B backend{};
 
+  TimePoint t0 = now();
   if (face_entry_count_ > 0) {
     const Index* entries = face_entries_.data();
     with_parity(odd, [&]<bool Odd>() {
@@ -601,26 +615,39 @@ void Solver<L, B>::step() {
     });
   }
 
+  profile_.face_prepass += since(t0);
+
   const SparseForces sparse{forced_cells_.data(), forced_values_.data(), forced_count_};
   const Sponge<L> sp = sponge(open);
   const Index* special = special_.data();
   const Index* forced = forced_cells_.data();
   const Index n_special = special_count_, n_forced = forced_count_;
   const bool has_force = p.force[0] != 0.0f || p.force[1] != 0.0f || p.force[2] != 0.0f;
+  const int x_rows = x_face_state_by_rows();
   dispatch(odd, [&]<class Op, bool Les, bool Odd>() {
-    // every row, without its two end cells (they wrap in x and take the special path)
+    t0 = now();
+    // every row, without its two end cells (they wrap in x: the row-end kernel does them)
     const core::Box3 box{{g.nx > 1 ? 1 : 0, 0, 0}, {g.nx > 1 ? g.nx - 1 : 1, g.ny, g.nz}};
     // the forced variant also relaxes the plain sponge cells (with no force its terms add zero)
-    if (has_force || cfg_.sponge_cells > 0)
-      core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, true>{f, flags, g, p, sp});
-    else
-      core::for_each_cell(backend, box, BulkStep<L, Op, Les, Odd, false>{f, flags, g, p, {}});
+    if (has_force || cfg_.sponge_cells > 0) {
+      const BulkStep<L, Op, Les, Odd, true> bulk{f, flags, g, p, sp};
+      core::for_each_cell_with_row_ends(backend, box, bulk,
+                                        RowEndStep<L, Op, Les, Odd, true>{bulk, open, x_rows});
+    } else {
+      const BulkStep<L, Op, Les, Odd, false> bulk{f, flags, g, p, {}};
+      core::for_each_cell_with_row_ends(backend, box, bulk,
+                                        RowEndStep<L, Op, Les, Odd, false>{bulk, open, x_rows});
+    }
+    const TimePoint t1 = now();
+    profile_.bulk += since(t0);
     core::for_each_index(backend, n_special,
                          SpecialStep<L, Op, Les, Odd>{f, flags, special, false, g, p, open, sp, sparse});
     core::for_each_index(backend, n_forced,
                          SpecialStep<L, Op, Les, Odd>{f, flags, forced, true, g, p, open, sp, sparse});
+    profile_.special += since(t1);
   });
   ++steps_;
+  ++profile_.steps;
   links_stale_ = true;  // recomputed once, by the next step or readout (after any set_ground in between)
   if (cfg_.watchdog_every > 0 && steps_ % cfg_.watchdog_every == 0) check_health();
 }

@@ -56,17 +56,22 @@ BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, 
   const double z0 = 0.3 * size + 0.25;
   if (frame) s.set_ground(z0, {-0.05, 0, 0});
   s.initialize_uniform(1.0, {0.05, 0.02, 0.01});
+  double setters = 0;
   auto advance = [&](long n) {
     for (long k = 0; k < n; ++k) {
       if (frame) {
+        const auto t0 = Clock::now();
         const long t = s.step_count();
         s.set_frame({-0.05 - 1e-6 * t, 0, 0}, {1e-6, 0, 0});            // slowly accelerating
         s.set_ground(z0 - 1e-4 * double(t), {-0.05 - 1e-6 * t, 0, 0});  // slowly climbing
+        setters += std::chrono::duration<double>(Clock::now() - t0).count();
       }
       s.step();
     }
   };
   advance(2);  // first touch, warm caches
+  s.reset_profile();
+  setters = 0;
   long steps = 0;
   const auto t0 = Clock::now();
   double wall = 0;
@@ -87,6 +92,11 @@ BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, 
   r.bandwidth_gb_s = bandwidth;
   r.fraction_of_limit = r.mlups * 1e6 / (bandwidth * 1e9 / r.bytes_per_cell);
   r.special_fraction = double(s.special_cell_count()) / double(r.cells);
+  if (frame) {
+    const lbm::StepProfile& p = s.profile();
+    r.face_prepass = p.face_prepass / p.bulk, r.link_prepass = p.link_prepass / p.bulk;
+    r.special = p.special / p.bulk, r.setters = setters / p.bulk;
+  }
   return r;
 }
 
@@ -153,7 +163,12 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool json) {
                            {"bandwidth_gb_s", r.bandwidth_gb_s},
                            {"fraction_of_limit", r.fraction_of_limit},
                            {"steps", r.steps},
-                           {"special_fraction", r.special_fraction}});
+                           {"special_fraction", r.special_fraction},
+                           {"boundary_fraction", r.boundary_fraction()},
+                           {"face_prepass_fraction", r.face_prepass},
+                           {"link_prepass_fraction", r.link_prepass},
+                           {"special_list_fraction", r.special},
+                           {"setters_fraction", r.setters}});
     return j.dump(2) + "\n";
   }
   std::string s =
@@ -163,18 +178,31 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool json) {
     s += core::fmt("{:<9} {:<15} {:<11} {:<8} {:<8.1f} {:<7.0f} {:<10.1f} {:<12.1f} {:<9.2f} {:.3f}\n",
                    r.lattice, r.setup, r.cells, r.threads, r.mlups, r.bytes_per_cell, r.bandwidth_gb_s,
                    r.bandwidth_gb_s * 1e3 / r.bytes_per_cell, r.fraction_of_limit, r.special_fraction);
-  // the frame's cost: mean over the pairs of (periodic time / frame time) − 1 per step
-  double ratio = 0;
+  // the frame's cost: mean over the pairs of (periodic time / frame time) − 1 per step, and the
+  // boundary parts' own time against the frame's bulk pass
+  double ratio = 0, parts[4] = {0, 0, 0, 0};
   int pairs = 0;
   for (std::size_t a = 0; a + 1 < rows.size(); ++a)
     if (rows[a].pair > 0 && rows[a].setup == "periodic" && rows[a + 1].setup == "aircraft_frame") {
-      ratio += rows[a].mlups / rows[a + 1].mlups;
+      const BenchRow& fr = rows[a + 1];
+      ratio += rows[a].mlups / fr.mlups;
+      parts[0] += fr.face_prepass, parts[1] += fr.link_prepass, parts[2] += fr.special,
+          parts[3] += fr.setters;
       ++pairs;
     }
-  if (pairs > 0)
+  if (pairs > 0) {
+    for (double& x : parts) x *= 100.0 / pairs;
     s += core::fmt(
-        "aircraft frame (far field + moving ground) costs {:+.1f} % of the periodic step ({} pairs)\n",
+        "aircraft frame (far field + moving ground): step time {:+.1f} % against the periodic step ({} "
+        "pairs; "
+        "its ground layers are solid cells, which store nothing)\n",
         (ratio / pairs - 1.0) * 100.0, pairs);
+    s += core::fmt(
+        "aircraft frame: boundary parts take {:.1f} % of its bulk pass (face pre-pass {:.1f}, "
+        "wall links {:.1f}, special list {:.1f}, set_frame + set_ground {:.1f}; not counted, as they "
+        "run inside the bulk pass: the open x-end cells and the x faces' state off their edges)\n",
+        parts[0] + parts[1] + parts[2] + parts[3], parts[0], parts[1], parts[2], parts[3]);
+  }
   return s;
 }
 

@@ -27,6 +27,10 @@ struct BenchRow {
   double fraction_of_limit;  // mlups / (bandwidth / bytes_per_cell)
   long steps;
   double special_fraction;  // share of cells on the general (non-vectorized) path
+  // aircraft frame only: time of each boundary part over the bulk pass's time (lbm::StepProfile);
+  // `setters` is set_frame + set_ground, called before every step
+  double face_prepass = 0, link_prepass = 0, special = 0, setters = 0;
+  double boundary_fraction() const { return face_prepass + link_prepass + special + setters; }
 };
 
 /// STREAM "copy" b[i] = a[i] on `threads` threads over 2 × 256 MiB; bytes counted as STREAM does

@@ -116,6 +116,48 @@ TYPED_TEST(StepTest, SpongeInTheBulkMatchesTheGeneralPath) {
   }
 }
 
+// The x faces' state off their edges is found by the row-end kernel before each row's bulk loop
+// (RowEndStep::begin), the y faces' by the face pre-pass before the step. The lattice is symmetric
+// under a quarter turn about z, so a far-field case and its turned copy — x faces become y faces —
+// must give the same flow to float round-off (the moments sum in another order). A state read from
+// the wrong cell or after the cell's update differs at the faces by the flow's change per step,
+// ~1e-4 here. A solid block off-centre makes the flow three-dimensional.
+TEST(RowEnds, XFaceStateMatchesTheFacePrepassUnderAQuarterTurn) {
+  const int nx = 13, ny = 10, nz = 9;
+  auto build = [&](bool turned) {
+    SolverConfig c;
+    c.extent = turned ? core::Extent3{ny, nx, nz} : core::Extent3{nx, ny, nz};
+    c.tau = 0.58;
+    c.faces.fill(FaceKind::FarField);
+    // along z: every x and y face is then an outflow, so the x–y edges (on two faces, the first in
+    // x, y, z order taken) are the same face kind in the turned copy
+    const std::array<double, 3> u{0.0, 0.0, 0.04};
+    c.u_inf = turned ? std::array<double, 3>{-u[1], u[0], u[2]} : u;  // (x, y) → (−y, x)
+    c.sponge_cells = 2;
+    Solver<D3Q19> s(c);
+    for (int k = 2; k < 6; ++k)
+      for (int j = 3; j < 6; ++j)
+        for (int i = 4; i < 8; ++i) turned ? s.set_solid(ny - 1 - j, i, k, 0) : s.set_solid(i, j, k, 0);
+    s.commit_geometry();
+    s.initialize_uniform(1.0, c.u_inf);
+    s.run(60);
+    return s.macroscopic_field();
+  };
+  const auto a = build(false), b = build(true);
+  double worst = 0, moved = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const Macro& m = a[std::size_t(i + nx * (j + ny * k))];
+        const Macro& r = b[std::size_t((ny - 1 - j) + ny * (i + nx * k))];
+        worst = std::max({worst, double(std::abs(m.rho - r.rho)), double(std::abs(m.ux - r.uy)),
+                          double(std::abs(m.uy + r.ux)), double(std::abs(m.uz - r.uz))});
+        moved = std::max(moved, double(std::abs(m.ux)) + double(std::abs(m.uy)));
+      }
+  EXPECT_LT(worst, 2e-6);
+  EXPECT_GT(moved, 1e-3);  // the block has disturbed the stream: the comparison sees a flow
+}
+
 #if defined(GYRO_OFFLOAD)
 // Host and device agree (waLBerla-style equivalence test): the same case with walls, a moving
 // body, open faces, sponge, LES, uniform and sparse forces, through the host backend and the offload
