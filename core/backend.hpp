@@ -76,10 +76,11 @@ void for_each_cell(B, Box3 b, F f) {
 }
 
 /// For every row (j, k) of the box, even where its i range is empty: ends.begin(j, k), then f(i, j, k)
-/// along the row as for_each_cell does, then ends(j, k). On the host in one pass, while the row's data
-/// are in cache (the ends of a row that wraps cannot join its vectorized loop, and a pass of their own
-/// would miss the cache on every one of their strided accesses); on a device as three kernels in that
-/// order.
+/// along the row as for_each_cell does unless begin returned true (it has done the row; on a device
+/// f runs on every row all the same and must leave such a row as begin wrote it), then ends(j, k). On the
+/// host in one pass, while the row's data are in cache (the ends of a row that wraps cannot join its
+/// vectorized loop, and a pass of their own would miss the cache on every one of their strided accesses); on
+/// a device as three kernels in that order.
 template <class B, class F, class E>
 void for_each_cell_with_row_ends(B, Box3 b, F f, E ends) {
   const int i0 = b.lo[0], i1 = b.hi[0], j0 = b.lo[1], j1 = b.hi[1], k0 = b.lo[2], k1 = b.hi[2];
@@ -103,9 +104,10 @@ void for_each_cell_with_row_ends(B, Box3 b, F f, E ends) {
 #pragma omp for collapse(2) schedule(static, 16)
       for (int k = k0; k < k1; ++k)
         for (int j = j0; j < j1; ++j) {
-          el.begin(j, k);
+          if (!el.begin(j, k)) {
 #pragma omp simd
-          for (int i = i0; i < i1; ++i) fl(i, j, k);
+            for (int i = i0; i < i1; ++i) fl(i, j, k);
+          }
           el(j, k);
         }
     }

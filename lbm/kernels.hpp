@@ -280,7 +280,79 @@ struct RowEndStep {
   /// populations (no other cell touches them in esoteric pull): the state the x faces' open cells
   /// read, as FacePrepass finds it, for the rows off the faces' edges (those stay with FacePrepass:
   /// their inner cell lies in another row). Solid face cells get none, as in FacePrepass.
-  void begin(int j, int k) const {
+  /// A row of an open y or z face instead has its cells (all open or solid between the x ends,
+  /// commit_geometry makes them so) written here by open_row; true then, and the row's bulk loop is
+  /// skipped.
+  bool begin(int j, int k) const {
+    const int face = row_face(j, k);
+    if (face >= 0) {
+      open_row(face, j, k);
+      return true;
+    }
+    x_face_state(j, k);
+    return false;
+  }
+
+  /// The open y or z face the row (j, k) lies on, first in face_of's order, or −1.
+  int row_face(int j, int k) const {
+    const Grid& g = bulk.g;
+    if (j == 0 && open.kind[2] != 0) return 2;
+    if (j == g.ny - 1 && open.kind[3] != 0) return 3;
+    if (k == 0 && open.kind[4] != 0) return 4;
+    if (k == g.nz - 1 && open.kind[5] != 0) return 5;
+    return -1;
+  }
+
+  /// The open cells of a y or z face row between its x ends, as SpecialStep writes them
+  /// (open_cell_state, equilibrium, write_cell), with the face's kind and the row's offsets resolved
+  /// once so that the loop vectorizes; solid cells (the ground's layers) are not stored.
+  void open_row(int face, int j, int k) const {
+    const Grid& g = bulk.g;
+    const Index N = g.n_cells;
+    const Index yp = j == g.ny - 1 ? -Index(g.ny - 1) * g.oy : g.oy,
+                ym = j == 0 ? Index(g.ny - 1) * g.oy : -g.oy;
+    const Index zp = k == g.nz - 1 ? -Index(g.nz - 1) * g.oz : g.oz,
+                zm = k == 0 ? Index(g.nz - 1) * g.oz : -g.oz;
+    // the face plane's index of cell (i, j, k) is i + row
+    const Index row = open.offset[face] + (face < 4 ? Index(g.nx) * k : Index(g.nx) * j);
+    const float* st = open.state + 4 * row;
+    const float* pr = open.profile ? open.profile + 3 * row : nullptr;
+    const int kind = open.kind[face];
+    // Inflow: ρ from the face state, u = u∞ (+ profile); Outflow: ρ∞, u from the state (+ F/2ρ∞);
+    // Equilibrium: ρ∞, u∞ (+ profile)
+    const float take_rho = kind == int(FaceKind::Inflow) ? 1.0f : 0.0f;
+    const float take_u = kind == int(FaceKind::Outflow) ? 1.0f : 0.0f;
+    const float half = 0.5f / open.rho_inf;
+    const float fx = bulk.p.force[0] * half, fy = bulk.p.force[1] * half, fz = bulk.p.force[2] * half;
+    float* f = bulk.f;
+    const Flag* flags = bulk.flags;
+    const Index base = g.linear(0, j, k);
+#pragma omp simd
+    for (int i = 1; i < g.nx - 1; ++i) {
+      const Index n = base + i;
+      const float* s = st + 4 * i;
+      float ux = open.u_inf[0], uy = open.u_inf[1], uz = open.u_inf[2];
+      if (pr) ux += pr[3 * i], uy += pr[3 * i + 1], uz += pr[3 * i + 2];
+      const float rho = take_rho * s[0] + (1.0f - take_rho) * open.rho_inf;
+      ux = take_u * (s[1] + fx) + (1.0f - take_u) * ux;
+      uy = take_u * (s[2] + fy) + (1.0f - take_u) * uy;
+      uz = take_u * (s[3] + fz) + (1.0f - take_u) * uz;
+      float fs[L::Q];
+      equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
+      if (flag_type(flags[n]) == kOpen) {
+        f[n] = fs[0];
+        GYRO_UNROLL
+        for (int q = 1; q < L::Q; q += 2) {
+          const Index np = n + L::cx(q) * g.ox + (L::cy(q) > 0 ? yp : (L::cy(q) < 0 ? ym : 0)) +
+                           (L::cz(q) > 0 ? zp : (L::cz(q) < 0 ? zm : 0));
+          f[nb_slot<Odd>(q) * N + np] = fs[q];
+          f[own_slot<Odd>(q) * N + n] = fs[q + 1];
+        }
+      }
+    }
+  }
+
+  void x_face_state(int j, int k) const {
     const Grid& g = bulk.g;
     if (x_state == 0 || j < 1 || j > g.ny - 2 || k < 1 || k > g.nz - 2) return;
     for (int face = 0; face < 2; ++face) {

@@ -244,7 +244,8 @@ void Solver<L, B>::commit_geometry() {
             break;
           }
         }
-        if (is_static_special(fl) && !(fl & kEdge)) special.push_back(c);  // the row ends do the edges
+        // the row ends do the x edges, and the open cells of the y and z faces' rows (RowEndStep)
+        if (is_static_special(fl) && !(fl & kEdge) && flag_type(fl) != kOpen) special.push_back(c);
         if (fl & kNearSolid) near.push_back(c);
       }
   // the forced bit survives geometry changes

@@ -158,6 +158,64 @@ TEST(RowEnds, XFaceStateMatchesTheFacePrepassUnderAQuarterTurn) {
   EXPECT_GT(moved, 1e-3);  // the block has disturbed the stream: the comparison sees a flow
 }
 
+// The open cells of the y and z faces' rows are written by the row-end kernel's vectorized open_row
+// (the bulk loop skips those rows), the x faces' open cells by its end_cell, one cell at a time. A
+// channel with an Inflow face (sheared profile) and an Outflow face, the other faces periodic, under
+// a uniform force (the outflow's F/2ρ term) and a sponge, and its copy turned a quarter about z
+// (x faces → y faces) must give the same flow to float round-off (1.2e-7 measured). Faults planted
+// in open_row were caught: Inflow's ρ not taken from the face state 3.6e-3, the profile's or the
+// state's plane index off by one 1.5e-2 and 4.5e-3, the Outflow's F/2ρ term left out along the flow
+// 4.4e-5 and across it 6.8e-6 (the smallest, hence the bound).
+TEST(RowEnds, OpenRowsMatchTheXEndsUnderAQuarterTurn) {
+  const int nx = 12, ny = 9, nz = 7;
+  auto build = [&](bool turned) {
+    SolverConfig c;
+    c.extent = turned ? core::Extent3{ny, nx, nz} : core::Extent3{nx, ny, nz};
+    c.tau = 0.6;
+    c.faces.fill(FaceKind::Periodic);
+    c.faces[turned ? 2 : 0] = FaceKind::Inflow;   // x− → y−
+    c.faces[turned ? 3 : 1] = FaceKind::Outflow;  // x+ → y+
+    const std::array<double, 3> u{0.03, 0.0, 0.0};
+    c.u_inf = turned ? std::array<double, 3>{-u[1], u[0], u[2]} : u;  // (x, y) → (−y, x)
+    c.sponge_cells = 2;
+    Solver<D3Q19> s(c);
+    for (int k = 2; k < 5; ++k)
+      for (int j = 3; j < 6; ++j)
+        for (int i = 5; i < 7; ++i) turned ? s.set_solid(ny - 1 - j, i, k, 0) : s.set_solid(i, j, k, 0);
+    s.commit_geometry();
+    // shear in y and z across the inlet: a cell (i, j, k) of the original is (ny−1−j, i, k) turned
+    auto shear = [](int j, int k) {
+      return std::array<double, 3>{0.004 * (j - 4), 0.003 * (j - 4), 0.002 * (k - 3)};
+    };
+    if (turned) {
+      s.set_inflow_profile(2, [&](int i, int, int k) {
+        const auto v = shear(ny - 1 - i, k);
+        return std::array<double, 3>{-v[1], v[0], v[2]};
+      });
+    } else {
+      s.set_inflow_profile(0, [&](int, int j, int k) { return shear(j, k); });
+    }
+    s.initialize_uniform(1.0, c.u_inf);
+    const std::array<double, 3> fo{2e-5, 1e-5, -1e-5};
+    s.set_uniform_force(turned ? std::array<double, 3>{-fo[1], fo[0], fo[2]} : fo);
+    s.run(50);
+    return s.macroscopic_field();
+  };
+  const auto a = build(false), b = build(true);
+  double worst = 0, sheared = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const Macro& m = a[std::size_t(i + nx * (j + ny * k))];
+        const Macro& r = b[std::size_t((ny - 1 - j) + ny * (i + nx * k))];
+        worst = std::max({worst, double(std::abs(m.rho - r.rho)), double(std::abs(m.ux - r.uy)),
+                          double(std::abs(m.uy + r.ux)), double(std::abs(m.uz - r.uz))});
+        if (i == 1) sheared = std::max(sheared, double(std::abs(m.uz)));
+      }
+  EXPECT_LT(worst, 2e-6) << "worst " << worst;
+  EXPECT_GT(sheared, 1e-3);  // the inlet's shear has reached the flow next to it
+}
+
 #if defined(GYRO_OFFLOAD)
 // Host and device agree (waLBerla-style equivalence test): the same case with walls, a moving
 // body, open faces, sponge, LES, uniform and sparse forces, through the host backend and the offload
