@@ -415,7 +415,8 @@ struct SpecialStep {
 
     if (flag_type(fl) == kOpen) {  // an open cell sends equilibrium populations; it reads nothing
       float rho, ux, uy, uz;
-      open_cell_state(open, g, i, j, k, p.force, rho, ux, uy, uz);
+      const float force[3] = {p.force[0], p.force[1], p.force[2]};
+      open_cell_state(open, g, i, j, k, force, rho, ux, uy, uz);
       equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
       write_cell<L, Odd>(f, g, i, j, k, fs);
       return;
