@@ -116,6 +116,22 @@ TYPED_TEST(StepTest, SpongeInTheBulkMatchesTheGeneralPath) {
   }
 }
 
+// Largest difference of ρ and u between a field on nx × ny × nz and its copy turned a quarter about z
+// ((x, y) → (−y, x): cell (i, j, k) is (ny−1−j, i, k) there, on ny × nx × nz, with u turned alike).
+static double quarter_turn_mismatch(const std::vector<Macro>& a, const std::vector<Macro>& b, int nx, int ny,
+                                    int nz) {
+  double worst = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const Macro& m = a[std::size_t(i + nx * (j + ny * k))];
+        const Macro& r = b[std::size_t((ny - 1 - j) + ny * (i + nx * k))];
+        worst = std::max({worst, double(std::abs(m.rho - r.rho)), double(std::abs(m.ux - r.uy)),
+                          double(std::abs(m.uy + r.ux)), double(std::abs(m.uz - r.uz))});
+      }
+  return worst;
+}
+
 // The x faces' state off their edges is found by the row-end kernel before each row's bulk loop
 // (RowEndStep::begin), the y faces' by the face pre-pass before the step. The lattice is symmetric
 // under a quarter turn about z, so a far-field case and its turned copy — x faces become y faces —
@@ -144,16 +160,9 @@ TEST(RowEnds, XFaceStateMatchesTheFacePrepassUnderAQuarterTurn) {
     return s.macroscopic_field();
   };
   const auto a = build(false), b = build(true);
-  double worst = 0, moved = 0;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const Macro& m = a[std::size_t(i + nx * (j + ny * k))];
-        const Macro& r = b[std::size_t((ny - 1 - j) + ny * (i + nx * k))];
-        worst = std::max({worst, double(std::abs(m.rho - r.rho)), double(std::abs(m.ux - r.uy)),
-                          double(std::abs(m.uy + r.ux)), double(std::abs(m.uz - r.uz))});
-        moved = std::max(moved, double(std::abs(m.ux)) + double(std::abs(m.uy)));
-      }
+  const double worst = quarter_turn_mismatch(a, b, nx, ny, nz);
+  double moved = 0;
+  for (const Macro& m : a) moved = std::max(moved, double(std::abs(m.ux)) + double(std::abs(m.uy)));
   EXPECT_LT(worst, 2e-6);
   EXPECT_GT(moved, 1e-3);  // the block has disturbed the stream: the comparison sees a flow
 }
@@ -202,16 +211,11 @@ TEST(RowEnds, OpenRowsMatchTheXEndsUnderAQuarterTurn) {
     return s.macroscopic_field();
   };
   const auto a = build(false), b = build(true);
-  double worst = 0, sheared = 0;
+  const double worst = quarter_turn_mismatch(a, b, nx, ny, nz);
+  double sheared = 0;  // next to the inlet
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const Macro& m = a[std::size_t(i + nx * (j + ny * k))];
-        const Macro& r = b[std::size_t((ny - 1 - j) + ny * (i + nx * k))];
-        worst = std::max({worst, double(std::abs(m.rho - r.rho)), double(std::abs(m.ux - r.uy)),
-                          double(std::abs(m.uy + r.ux)), double(std::abs(m.uz - r.uz))});
-        if (i == 1) sheared = std::max(sheared, double(std::abs(m.uz)));
-      }
+      sheared = std::max(sheared, double(std::abs(a[std::size_t(1 + nx * (j + ny * k))].uz)));
   EXPECT_LT(worst, 2e-6) << "worst " << worst;
   EXPECT_GT(sheared, 1e-3);  // the inlet's shear has reached the flow next to it
 }
