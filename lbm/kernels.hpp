@@ -13,6 +13,7 @@
 ///                density extrapolation);
 ///   read_cell    pre-collision populations of any cell (sampling, diagnostics), walls included;
 ///   RefillKernel equilibrium written into cells the ground has just uncovered.
+#include <bit>
 #include <cstdint>
 
 #include "core/backend.hpp"
@@ -57,6 +58,13 @@ struct OpenFaces {
     return -1;
   }
 };
+
+/// `a` where the mask is all ones, `b` where it is zero, bit by bit: a select that GCC vectorizes
+/// where `mask ? a : b` on floats stays a branch. A function, not a lambda: a lambda defined inside
+/// a target region crashes GCC's offload compilers (DESIGN.md §9).
+GYRO_INLINE float select_bits(unsigned mask, float a, float b) {
+  return std::bit_cast<float>((std::bit_cast<unsigned>(a) & mask) | (std::bit_cast<unsigned>(b) & ~mask));
+}
 
 inline int min_of(int a, int b) { return a < b ? a : b; }
 
@@ -219,26 +227,32 @@ struct BulkStep {
     const Index zp = k == g.nz - 1 ? -Index(g.nz - 1) * g.oz : g.oz,
                 zm = k == 0 ? Index(g.nz - 1) * g.oz : -g.oz;
     const Neighbours nb{xp, xm, yp, ym, zp, zm};
-    float fs[L::Q];
+    float fs[L::Q], in[L::Q];
     load(n, nb, fs);
+    GYRO_UNROLL
+    for (int q = 0; q < L::Q; ++q) in[q] = fs[q];
     collide<L, Op, Les, Force>(fs, p, p.force[0], p.force[1], p.force[2]);
     const Flag fl = flags[n];
     if constexpr (Force) {
       // the mask is a product, not a conditional: GCC does not if-convert (speculate) float
-      // arithmetic under -ftrapping-math, and the branch would keep the loop from vectorizing
-      const float sigma = sponge.rate(g, i, j, k) * float((fl & kSponge) != 0);
+      // arithmetic under -ftrapping-math, and the branch would keep the loop from vectorizing. Nor
+      // float(bool): GCC 12 makes it a branch too; the bit as an integer 0 or 1 converts branch-free
+      const float sigma = sponge.rate(g, i, j, k) * float(int(fl & kSponge) / int(kSponge));
       GYRO_UNROLL
       for (int q = 0; q < L::Q; ++q) fs[q] += sigma * (sponge.feq[q] - fs[q]);
     }
-    // near-solid cells too: their wall populations are in place (LinkPrepass). Becomes masked stores:
-    // a skipped cell's slots stay as they are
-    if ((fl & Flag(~(kSponge | kNearSolid | allowed))) == 0) {
-      f[n] = fs[0];
-      GYRO_UNROLL
-      for (int q = 1; q < L::Q; q += 2) {
-        f[nb_slot<Odd>(q) * N + nb.of(n, q)] = fs[q];
-        f[own_slot<Odd>(q) * N + n] = fs[q + 1];
-      }
+    // near-solid cells too: their wall populations are in place (LinkPrepass). A skipped cell stores
+    // back what it loaded: in esoteric pull its slots are its own, no other cell of the pass touches
+    // them, and every kernel that writes them runs before or after this pass, so they stay as they
+    // are. A bitwise select and plain stores: with `if (stored) {...}` GCC 12 neither if-converts
+    // the stores into masked ones nor vectorizes the loop (it ran scalar until 2026-12-17)
+    const unsigned keep = 0u - unsigned((fl & Flag(~(kSponge | kNearSolid | allowed))) == 0);
+    f[n] = select_bits(keep, fs[0], in[0]);
+    GYRO_UNROLL
+    for (int q = 1; q < L::Q; q += 2) {
+      // the pair's two values go back where they were loaded from (a stored pair is swapped)
+      f[nb_slot<Odd>(q) * N + nb.of(n, q)] = select_bits(keep, fs[q], in[q + 1]);
+      f[own_slot<Odd>(q) * N + n] = select_bits(keep, fs[q + 1], in[q]);
     }
   }
 };
