@@ -201,6 +201,17 @@ struct BulkStep {
     }
   };
 
+  /// The neighbours' offsets in row (j, k), its x neighbours at n + xp and n + xm: ±y and ±z with
+  /// their periodic wrap (0 for a dimension of size 1).
+  GYRO_INLINE Neighbours row_neighbours(int j, int k, Index xp, Index xm) const {
+    return {xp,
+            xm,
+            j == g.ny - 1 ? -Index(g.ny - 1) * g.oy : g.oy,
+            j == 0 ? Index(g.ny - 1) * g.oy : -g.oy,
+            k == g.nz - 1 ? -Index(g.nz - 1) * g.oz : g.oz,
+            k == 0 ? Index(g.nz - 1) * g.oz : -g.oz};
+  }
+
   /// Pre-collision populations of cell n, `nb` its neighbours' offsets.
   GYRO_INLINE void load(Index n, Neighbours nb, float (&fs)[L::Q]) const {
     const Index N = g.n_cells;
@@ -221,12 +232,7 @@ struct BulkStep {
   GYRO_INLINE void update(int i, int j, int k, Index xp, Index xm, Flag allowed) const {
     const Index N = g.n_cells;
     const Index n = g.linear(i, j, k);
-    // row offsets for c_y = ±1 and c_z = ±1, with periodic wrap (0 for a dimension of size 1)
-    const Index yp = j == g.ny - 1 ? -Index(g.ny - 1) * g.oy : g.oy,
-                ym = j == 0 ? Index(g.ny - 1) * g.oy : -g.oy;
-    const Index zp = k == g.nz - 1 ? -Index(g.nz - 1) * g.oz : g.oz,
-                zm = k == 0 ? Index(g.nz - 1) * g.oz : -g.oz;
-    const Neighbours nb{xp, xm, yp, ym, zp, zm};
+    const Neighbours nb = row_neighbours(j, k, xp, xm);
     float fs[L::Q], in[L::Q];
     load(n, nb, fs);
     GYRO_UNROLL
@@ -288,6 +294,7 @@ template <class L, class Op, bool Les, bool Odd, bool Force>
 struct RowEndStep {
   BulkStep<L, Op, Les, Odd, Force> bulk;
   OpenFaces open;
+  const std::uint8_t* row_types;  // per row (j + ny k): bit t set if a cell between its x ends has type t
   int x_state = 0;  // bit f (x− 0, x+ 1): the face state of x face f is found here, not by FacePrepass
 
   /// Before the row's bulk loop, while the cell one in from each x end still holds its pre-step
@@ -296,15 +303,21 @@ struct RowEndStep {
   /// their inner cell lies in another row). Solid face cells get none, as in FacePrepass.
   /// A row of an open y or z face instead has its cells (all open or solid between the x ends,
   /// commit_geometry makes them so) written here by open_row; true then, and the row's bulk loop is
-  /// skipped.
+  /// skipped. So is a row solid between its x ends (the ground's layers): the bulk would store back
+  /// every population it loads there.
   bool begin(int j, int k) const {
+    const unsigned types = row_types[j + Index(bulk.g.ny) * k];
     const int face = row_face(j, k);
     if (face >= 0) {
-      open_row(face, j, k);
+      if (types == 1u << kOpen) {
+        open_row<false>(face, j, k);
+      } else if (types != 1u << kSolid) {
+        open_row<true>(face, j, k);
+      }
       return true;
     }
     x_face_state(j, k);
-    return false;
+    return types == 1u << kSolid;
   }
 
   /// The open y or z face the row (j, k) lies on, first in face_of's order, or −1.
@@ -319,14 +332,14 @@ struct RowEndStep {
 
   /// The open cells of a y or z face row between its x ends, as SpecialStep writes them
   /// (open_cell_state, equilibrium, write_cell), with the face's kind and the row's offsets resolved
-  /// once so that the loop vectorizes; solid cells (the ground's layers) are not stored.
+  /// once so that the loop vectorizes. With Mixed (a row with solid cells: a body or the ground's
+  /// edge on the face) a solid cell stores back what its slots hold, so the stores stay unconditional: GCC 12
+  /// does not vectorize conditional ones (see BulkStep::update).
+  template <bool Mixed>
   void open_row(int face, int j, int k) const {
     const Grid& g = bulk.g;
     const Index N = g.n_cells;
-    const Index yp = j == g.ny - 1 ? -Index(g.ny - 1) * g.oy : g.oy,
-                ym = j == 0 ? Index(g.ny - 1) * g.oy : -g.oy;
-    const Index zp = k == g.nz - 1 ? -Index(g.nz - 1) * g.oz : g.oz,
-                zm = k == 0 ? Index(g.nz - 1) * g.oz : -g.oz;
+    const typename BulkStep<L, Op, Les, Odd, Force>::Neighbours nb = bulk.row_neighbours(j, k, g.ox, -g.ox);
     // the face plane's index of cell (i, j, k) is i + row
     const Index row = open.offset[face] + (face < 4 ? Index(g.nx) * k : Index(g.nx) * j);
     const float* st = open.state + 4 * row;
@@ -353,15 +366,14 @@ struct RowEndStep {
       uz = take_u * (s[3] + fz) + (1.0f - take_u) * uz;
       float fs[L::Q];
       equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
-      if (flag_type(flags[n]) == kOpen) {
-        f[n] = fs[0];
-        GYRO_UNROLL
-        for (int q = 1; q < L::Q; q += 2) {
-          const Index np = n + L::cx(q) * g.ox + (L::cy(q) > 0 ? yp : (L::cy(q) < 0 ? ym : 0)) +
-                           (L::cz(q) > 0 ? zp : (L::cz(q) < 0 ? zm : 0));
-          f[nb_slot<Odd>(q) * N + np] = fs[q];
-          f[own_slot<Odd>(q) * N + n] = fs[q + 1];
-        }
+      const unsigned keep = 0u - unsigned(!Mixed || flag_type(flags[n]) == kOpen);
+      f[n] = select_bits(keep, fs[0], f[n]);
+      GYRO_UNROLL
+      for (int q = 1; q < L::Q; q += 2) {
+        float& to_nb = f[nb_slot<Odd>(q) * N + nb.of(n, q)];
+        float& to_own = f[own_slot<Odd>(q) * N + n];
+        to_nb = select_bits(keep, fs[q], to_nb);
+        to_own = select_bits(keep, fs[q + 1], to_own);
       }
     }
   }

@@ -255,6 +255,14 @@ void Solver<L, B>::commit_geometry() {
   }
 
   flags_.copy_from_host(flags_host_.data(), Index(flags_host_.size()));
+  // per row, the cell types between its x ends (RowEndStep::begin skips the solid rows' bulk loop)
+  std::vector<std::uint8_t> types(std::size_t(g.ny) * g.nz, 0);
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 1; i < g.nx - 1; ++i)
+        types[std::size_t(j + g.ny * k)] |= 1u << flag_type(flags_host_[std::size_t(g.linear(i, j, k))]);
+  row_types_ = core::Buffer<std::uint8_t, B>(Index(types.size()));
+  row_types_.copy_from_host(types.data(), Index(types.size()));
   special_count_ = Index(special.size());
   special_ = core::Buffer<Index, B>(special_count_);
   special_.copy_from_host(special.data(), special_count_);
@@ -625,6 +633,7 @@ void Solver<L, B>::step() {
   const Index n_special = special_count_, n_forced = forced_count_;
   const bool has_force = p.force[0] != 0.0f || p.force[1] != 0.0f || p.force[2] != 0.0f;
   const int x_rows = x_face_state_by_rows();
+  const std::uint8_t* row_types = row_types_.data();
   dispatch(odd, [&]<class Op, bool Les, bool Odd>() {
     t0 = now();
     // every row, without its two end cells (they wrap in x: the row-end kernel does them)
@@ -633,11 +642,11 @@ void Solver<L, B>::step() {
     if (has_force || cfg_.sponge_cells > 0) {
       const BulkStep<L, Op, Les, Odd, true> bulk{f, flags, g, p, sp};
       core::for_each_cell_with_row_ends(backend, box, bulk,
-                                        RowEndStep<L, Op, Les, Odd, true>{bulk, open, x_rows});
+                                        RowEndStep<L, Op, Les, Odd, true>{bulk, open, row_types, x_rows});
     } else {
       const BulkStep<L, Op, Les, Odd, false> bulk{f, flags, g, p, {}};
       core::for_each_cell_with_row_ends(backend, box, bulk,
-                                        RowEndStep<L, Op, Les, Odd, false>{bulk, open, x_rows});
+                                        RowEndStep<L, Op, Les, Odd, false>{bulk, open, row_types, x_rows});
     }
     const TimePoint t1 = now();
     profile_.bulk += since(t0);

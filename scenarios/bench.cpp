@@ -93,6 +93,11 @@ BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, 
   r.fraction_of_limit = r.mlups * 1e6 / (bandwidth * 1e9 / r.bytes_per_cell);
   r.special_fraction = double(s.special_cell_count()) / double(r.cells);
   if (frame) {
+    long solid = 0;
+    for (int k = 0; k < size; ++k)
+      for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) solid += s.is_solid(i, j, k);
+    r.fluid_fraction = 1.0 - double(solid) / double(r.cells);
     const lbm::StepProfile& p = s.profile();
     r.face_prepass = p.face_prepass / p.bulk, r.link_prepass = p.link_prepass / p.bulk;
     r.special = p.special / p.bulk, r.setters = setters / p.bulk;
@@ -164,6 +169,7 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool json) {
                            {"fraction_of_limit", r.fraction_of_limit},
                            {"steps", r.steps},
                            {"special_fraction", r.special_fraction},
+                           {"fluid_fraction", r.fluid_fraction},
                            {"boundary_fraction", r.boundary_fraction()},
                            {"face_prepass_fraction", r.face_prepass},
                            {"link_prepass_fraction", r.link_prepass},
@@ -178,14 +184,17 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool json) {
     s += core::fmt("{:<9} {:<15} {:<11} {:<8} {:<8.1f} {:<7.0f} {:<10.1f} {:<12.1f} {:<9.2f} {:.3f}\n",
                    r.lattice, r.setup, r.cells, r.threads, r.mlups, r.bytes_per_cell, r.bandwidth_gb_s,
                    r.bandwidth_gb_s * 1e3 / r.bytes_per_cell, r.fraction_of_limit, r.special_fraction);
-  // the frame's cost: mean over the pairs of (periodic time / frame time) − 1 per step, and the
-  // boundary parts' own time against the frame's bulk pass
-  double ratio = 0, parts[4] = {0, 0, 0, 0};
+  // the frame's cost: mean over the pairs of (periodic time / frame time) − 1 per step; the same
+  // against the periodic step scaled to the frame's non-solid cells (the bulk work the frame does,
+  // its ground's solid rows skipped); and the boundary parts' own time against the frame's bulk pass
+  double ratio = 0, over_fluid = 0, fluid = 1, parts[4] = {0, 0, 0, 0};
   int pairs = 0;
   for (std::size_t a = 0; a + 1 < rows.size(); ++a)
     if (rows[a].pair > 0 && rows[a].setup == "periodic" && rows[a + 1].setup == "aircraft_frame") {
       const BenchRow& fr = rows[a + 1];
       ratio += rows[a].mlups / fr.mlups;
+      over_fluid += rows[a].mlups / fr.mlups / fr.fluid_fraction;
+      fluid = fr.fluid_fraction;
       parts[0] += fr.face_prepass, parts[1] += fr.link_prepass, parts[2] += fr.special,
           parts[3] += fr.setters;
       ++pairs;
@@ -195,8 +204,12 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool json) {
     s += core::fmt(
         "aircraft frame (far field + moving ground): step time {:+.1f} % against the periodic step ({} "
         "pairs; "
-        "its ground layers are solid cells, which store nothing)\n",
+        "the bulk loop skips its ground's solid rows)\n",
         (ratio / pairs - 1.0) * 100.0, pairs);
+    s += core::fmt(
+        "aircraft frame: boundary work (ground and far field) {:+.1f} % against the periodic step "
+        "scaled to its {:.1f} % non-solid cells (all the frame does beyond their bulk update)\n",
+        (over_fluid / pairs - 1.0) * 100.0, fluid * 100.0);
     s += core::fmt(
         "aircraft frame: boundary parts take {:.1f} % of its bulk pass (face pre-pass {:.1f}, "
         "wall links {:.1f}, special list {:.1f}, set_frame + set_ground {:.1f}; not counted, as they "

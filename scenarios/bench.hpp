@@ -26,7 +26,8 @@ struct BenchRow {
   double bandwidth_gb_s;     // STREAM-like copy with the same thread count
   double fraction_of_limit;  // mlups / (bandwidth / bytes_per_cell)
   long steps;
-  double special_fraction;  // share of cells on the general (non-vectorized) path
+  double special_fraction;    // share of cells on the general (non-vectorized) path
+  double fluid_fraction = 1;  // share of cells that are not solid (the aircraft frame's ground is)
   // aircraft frame only: time of each boundary part over the bulk pass's time (lbm::StepProfile);
   // `setters` is set_frame + set_ground, called before every step
   double face_prepass = 0, link_prepass = 0, special = 0, setters = 0;

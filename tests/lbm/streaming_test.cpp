@@ -171,11 +171,11 @@ TEST(RowEnds, XFaceStateMatchesTheFacePrepassUnderAQuarterTurn) {
 // (the bulk loop skips those rows), the x faces' open cells by its end_cell, one cell at a time. A
 // channel with an Inflow face (sheared profile) and an Outflow face, the other faces periodic, under
 // a uniform force (the outflow's F/2ρ term) and a sponge, and its copy turned a quarter about z
-// (x faces → y faces) must give the same flow to float round-off (1.2e-7 measured). Faults planted
-// in open_row were caught: Inflow's ρ not taken from the face state 3.6e-3, the profile's or the
-// state's plane index off by one 1.5e-2 and 4.5e-3, the Outflow's F/2ρ term left out along the flow
-// 4.4e-5 and across it 6.8e-6 (the smallest, hence the bound).
-TEST(RowEnds, OpenRowsMatchTheXEndsUnderAQuarterTurn) {
+// (x faces → y faces) must give the same flow to float round-off. `walls`: a solid floor (k = 0, rows
+// the bulk loop skips as all solid) and a block on each open face, so that the turned copy's face
+// rows mix open and solid cells (open_row's Mixed form). Returns the mismatch; `sheared` the largest
+// u_z next to the inlet.
+static double open_rows_mismatch(bool walls, double& sheared) {
   const int nx = 12, ny = 9, nz = 7;
   auto build = [&](bool turned) {
     SolverConfig c;
@@ -188,9 +188,18 @@ TEST(RowEnds, OpenRowsMatchTheXEndsUnderAQuarterTurn) {
     c.u_inf = turned ? std::array<double, 3>{-u[1], u[0], u[2]} : u;  // (x, y) → (−y, x)
     c.sponge_cells = 2;
     Solver<D3Q19> s(c);
+    auto solid = [&](int i, int j, int k) {
+      turned ? s.set_solid(ny - 1 - j, i, k, 0) : s.set_solid(i, j, k, 0);
+    };
     for (int k = 2; k < 5; ++k)
       for (int j = 3; j < 6; ++j)
-        for (int i = 5; i < 7; ++i) turned ? s.set_solid(ny - 1 - j, i, k, 0) : s.set_solid(i, j, k, 0);
+        for (int i = 5; i < 7; ++i) solid(i, j, k);
+    if (walls) {
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) solid(i, j, 0);
+      for (int k = 2; k < 4; ++k)
+        for (int j = 1; j < 3; ++j) solid(0, j, k), solid(1, j, k), solid(nx - 1, j + 4, k);
+    }
     s.commit_geometry();
     // shear in y and z across the inlet: a cell (i, j, k) of the original is (ny−1−j, i, k) turned
     auto shear = [](int j, int k) {
@@ -211,13 +220,31 @@ TEST(RowEnds, OpenRowsMatchTheXEndsUnderAQuarterTurn) {
     return s.macroscopic_field();
   };
   const auto a = build(false), b = build(true);
-  const double worst = quarter_turn_mismatch(a, b, nx, ny, nz);
-  double sheared = 0;  // next to the inlet
+  sheared = 0;
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j < ny; ++j)
       sheared = std::max(sheared, double(std::abs(a[std::size_t(1 + nx * (j + ny * k))].uz)));
+  return quarter_turn_mismatch(a, b, nx, ny, nz);
+}
+
+// 1.2e-7 measured. Faults planted in open_row were caught: Inflow's ρ not taken from the face state
+// 3.6e-3, the profile's or the state's plane index off by one 1.5e-2 and 4.5e-3, the Outflow's F/2ρ
+// term left out along the flow 4.4e-5 and across it 6.8e-6 (the smallest, hence the bound).
+TEST(RowEnds, OpenRowsMatchTheXEndsUnderAQuarterTurn) {
+  double sheared = 0;
+  const double worst = open_rows_mismatch(false, sheared);
   EXPECT_LT(worst, 2e-6) << "worst " << worst;
   EXPECT_GT(sheared, 1e-3);  // the inlet's shear has reached the flow next to it
+}
+
+// The same with solid cells in the faces' rows and solid rows: 1.2e-7 measured. Faults planted: a
+// mixed row's open cells left unwritten (and its solid ones written) 3.2e-2, the bulk loop skipped on
+// every row with a solid cell 4.7e-2.
+TEST(RowEnds, MixedOpenRowsAndSolidRowsMatchUnderAQuarterTurn) {
+  double sheared = 0;
+  const double worst = open_rows_mismatch(true, sheared);
+  EXPECT_LT(worst, 2e-6) << "worst " << worst;
+  EXPECT_GT(sheared, 1e-3);
 }
 
 #if defined(GYRO_OFFLOAD)
