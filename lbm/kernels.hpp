@@ -171,9 +171,9 @@ inline void macroscopic(const float (&fs)[L::Q], const float* force, float& rho,
 /// cells of each x row: along y and z the neighbour rows are found with periodic wrap once per row
 /// (offsets constant along the row), along x the neighbours are n ± 1 with no wrap, so every access
 /// is affine in i and GCC emits contiguous vector loads. RowEndStep does the x-end cells.
-/// Every cell of the box is loaded and collided; cells with any flag bit set (solid or special) are
-/// not stored (masked stores), and SpecialStep updates them. Loading their slots is harmless: in
-/// esoteric pull no other cell touches them in this step.
+/// Every cell of the box is loaded and collided; cells with any flag bit set (solid or special) store
+/// back what they loaded (a bitwise select), and SpecialStep updates the special ones. Loading and
+/// storing their slots is harmless: in esoteric pull no other cell touches them in this step.
 /// Two variants, to keep the number of kernels (and the solver's compile time) down: the lean one
 /// for a case with no uniform force and no sponge, and the one the flights take (Force), with the
 /// uniform force and the sponge: cells whose only flag is the sponge bit are relaxed here after the
