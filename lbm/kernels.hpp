@@ -167,6 +167,43 @@ inline void macroscopic(const float (&fs)[L::Q], const float* force, float& rho,
   ux = (jx + 0.5f * force[0]) / rho, uy = (jy + 0.5f * force[1]) / rho, uz = (jz + 0.5f * force[2]) / rho;
 }
 
+/// Offsets of a cell's neighbours along ±x, ±y, ±z (periodic wrap resolved by the caller). A plain
+/// struct and not a `[&]` lambda: with the by-reference lambda inside the target region, clang's
+/// OpenMP offload to the x86_64 host device computed wrong populations (57 tests failed, e.g. a 2 %
+/// mass change in a periodic box) while the host build was right.
+template <class L>
+struct Neighbours {
+  Index xp, xm, yp, ym, zp, zm;
+  GYRO_INLINE Index of(Index n, int q) const {
+    return n + (L::cx(q) > 0 ? xp : (L::cx(q) < 0 ? xm : 0)) + (L::cy(q) > 0 ? yp : (L::cy(q) < 0 ? ym : 0)) +
+           (L::cz(q) > 0 ? zp : (L::cz(q) < 0 ? zm : 0));
+  }
+};
+
+/// The neighbours' offsets in row (j, k), its x neighbours at n + xp and n + xm: ±y and ±z with
+/// their periodic wrap (0 for a dimension of size 1).
+template <class L>
+GYRO_INLINE Neighbours<L> row_neighbours(const Grid& g, int j, int k, Index xp, Index xm) {
+  return {xp,
+          xm,
+          j == g.ny - 1 ? -Index(g.ny - 1) * g.oy : g.oy,
+          j == 0 ? Index(g.ny - 1) * g.oy : -g.oy,
+          k == g.nz - 1 ? -Index(g.nz - 1) * g.oz : g.oz,
+          k == 0 ? Index(g.nz - 1) * g.oz : -g.oz};
+}
+
+/// Pre-collision populations of cell n at a step of parity Odd, `nb` its neighbours' offsets and N
+/// the cell count (read_cell with the offsets resolved, for loops along a row).
+template <class L, bool Odd>
+GYRO_INLINE void load_cell(const float* f, Index N, Index n, Neighbours<L> nb, float (&fs)[L::Q]) {
+  fs[0] = f[n];
+  GYRO_UNROLL
+  for (int q = 1; q < L::Q; q += 2) {
+    fs[q] = f[own_slot<Odd>(q) * N + n];
+    fs[q + 1] = f[nb_slot<Odd>(q) * N + nb.of(n, q)];
+  }
+}
+
 /// Plain fluid, vectorized on the host. It runs over every row of the lattice but for the two end
 /// cells of each x row: along y and z the neighbour rows are found with periodic wrap once per row
 /// (offsets constant along the row), along x the neighbours are n ± 1 with no wrap, so every access
@@ -189,42 +226,13 @@ struct BulkStep {
 
   GYRO_INLINE void operator()(int i, int j, int k) const { update(i, j, k, g.ox, -g.ox, kNoFlags); }
 
-  /// Offsets of a cell's neighbours along ±x, ±y, ±z (periodic wrap resolved by the caller). A plain
-  /// struct and not a `[&]` lambda: with the by-reference lambda inside the target region, clang's
-  /// OpenMP offload to the x86_64 host device computed wrong populations (57 tests failed, e.g. a 2 %
-  /// mass change in a periodic box) while the host build was right.
-  struct Neighbours {
-    Index xp, xm, yp, ym, zp, zm;
-    GYRO_INLINE Index of(Index n, int q) const {
-      return n + (L::cx(q) > 0 ? xp : (L::cx(q) < 0 ? xm : 0)) +
-             (L::cy(q) > 0 ? yp : (L::cy(q) < 0 ? ym : 0)) + (L::cz(q) > 0 ? zp : (L::cz(q) < 0 ? zm : 0));
-    }
-  };
-
-  /// The neighbours' offsets in row (j, k), its x neighbours at n + xp and n + xm: ±y and ±z with
-  /// their periodic wrap (0 for a dimension of size 1).
-  GYRO_INLINE Neighbours row_neighbours(int j, int k, Index xp, Index xm) const {
-    return {xp,
-            xm,
-            j == g.ny - 1 ? -Index(g.ny - 1) * g.oy : g.oy,
-            j == 0 ? Index(g.ny - 1) * g.oy : -g.oy,
-            k == g.nz - 1 ? -Index(g.nz - 1) * g.oz : g.oz,
-            k == 0 ? Index(g.nz - 1) * g.oz : -g.oz};
-  }
-
   /// Pre-collision populations of cell n, `nb` its neighbours' offsets.
-  GYRO_INLINE void load(Index n, Neighbours nb, float (&fs)[L::Q]) const {
-    const Index N = g.n_cells;
-    fs[0] = f[n];
-    GYRO_UNROLL
-    for (int q = 1; q < L::Q; q += 2) {
-      fs[q] = f[own_slot<Odd>(q) * N + n];
-      fs[q + 1] = f[nb_slot<Odd>(q) * N + nb.of(n, q)];
-    }
+  GYRO_INLINE void load(Index n, Neighbours<L> nb, float (&fs)[L::Q]) const {
+    load_cell<L, Odd>(f, g.n_cells, n, nb, fs);
   }
   /// The same for cell (i, j, k) off the y and z faces' edges, whose neighbours need no wrap.
   GYRO_INLINE void load_inner(int i, int j, int k, float (&fs)[L::Q]) const {
-    load(g.linear(i, j, k), Neighbours{g.ox, -g.ox, g.oy, -g.oy, g.oz, -g.oz}, fs);
+    load(g.linear(i, j, k), Neighbours<L>{g.ox, -g.ox, g.oy, -g.oy, g.oz, -g.oz}, fs);
   }
 
   /// One cell, its x neighbours at n + xp and n + xm; stored if it has no flag bit beyond `allowed`
@@ -232,7 +240,7 @@ struct BulkStep {
   GYRO_INLINE void update(int i, int j, int k, Index xp, Index xm, Flag allowed) const {
     const Index N = g.n_cells;
     const Index n = g.linear(i, j, k);
-    const Neighbours nb = row_neighbours(j, k, xp, xm);
+    const Neighbours<L> nb = row_neighbours<L>(g, j, k, xp, xm);
     float fs[L::Q], in[L::Q];
     load(n, nb, fs);
     GYRO_UNROLL
@@ -339,7 +347,7 @@ struct RowEndStep {
   void open_row(int face, int j, int k) const {
     const Grid& g = bulk.g;
     const Index N = g.n_cells;
-    const typename BulkStep<L, Op, Les, Odd, Force>::Neighbours nb = bulk.row_neighbours(j, k, g.ox, -g.ox);
+    const Neighbours<L> nb = row_neighbours<L>(g, j, k, g.ox, -g.ox);
     // the face plane's index of cell (i, j, k) is i + row
     const Index row = open.offset[face] + (face < 4 ? Index(g.nx) * k : Index(g.nx) * j);
     const float* st = open.state + 4 * row;
@@ -471,6 +479,15 @@ struct SpecialStep {
   }
 };
 
+/// One step inwards along `axis` from a = 0 or n − 1 where that face is open (n ≥ 3): the index of
+/// the interior cell whose state an open face cell reads.
+inline int inward(const OpenFaces& open, int a, int n, int axis) {
+  if (n < 3) return a;
+  if (a == 0 && open.kind[2 * axis] != 0) return 1;
+  if (a == n - 1 && open.kind[2 * axis + 1] != 0) return n - 2;
+  return a;
+}
+
 /// For each face cell of the open faces: the macroscopic state of the nearest interior cell.
 /// `face_cells` lists, per entry, the face index in the low 3 bits and the plane index above them.
 template <class L, bool Odd>
@@ -499,7 +516,7 @@ struct FacePrepass {
       k = (face & 1) ? g.nz - 1 : 0;
     }
     // one cell inwards along every open axis the cell touches
-    i = clamp_open(i, g.nx, 0), j = clamp_open(j, g.ny, 1), k = clamp_open(k, g.nz, 2);
+    i = inward(open, i, g.nx, 0), j = inward(open, j, g.ny, 1), k = inward(open, k, g.nz, 2);
     float fs[L::Q];
     read_cell<L, Odd>(f, g, i, j, k, fs);
     float rho, ux, uy, uz;
@@ -507,11 +524,42 @@ struct FacePrepass {
     float* s = open.state + 4 * (open.offset[face] + plane);
     s[0] = rho, s[1] = ux, s[2] = uy, s[3] = uz;
   }
-  int clamp_open(int a, int n, int axis) const {
-    if (n < 3) return a;
-    if (a == 0 && open.kind[2 * axis] != 0) return 1;
-    if (a == n - 1 && open.kind[2 * axis + 1] != 0) return n - 2;
-    return a;
+};
+
+/// FacePrepass for the cells of a y or z face row between its x ends, a row per index and
+/// vectorized along it: the inner row is one step in along every open axis the row touches, and
+/// along x the inner cell of face cell i is i itself. `rows` lists, per entry, the face in the low 3
+/// bits and above them the row's k (y face) or j (z face); commit_geometry leaves out the rows solid
+/// throughout. A solid cell of a listed row keeps its old state (no conditional store: it would keep
+/// the loop scalar, see BulkStep::update).
+template <class L, bool Odd>
+struct FaceRowPrepass {
+  const float* f;
+  const Flag* flags;
+  const Index* rows;
+  Grid g;
+  OpenFaces open;
+  float force[3];
+
+  void operator()(Index m) const {
+    const Index e = rows[m];
+    const int face = int(e & 7), r = int(e >> 3);
+    const int j = face / 2 == 1 ? ((face & 1) ? g.ny - 1 : 0) : r;
+    const int k = face / 2 == 2 ? ((face & 1) ? g.nz - 1 : 0) : r;
+    const int ji = inward(open, j, g.ny, 1), ki = inward(open, k, g.nz, 2);
+    const Neighbours<L> nb = row_neighbours<L>(g, ji, ki, g.ox, -g.ox);
+    const Index at = g.linear(0, j, k), inner = g.linear(0, ji, ki), N = g.n_cells;
+    float* st = open.state + 4 * (open.offset[face] + Index(g.nx) * r);  // plane index i + nx r
+#pragma omp simd
+    for (int i = 1; i < g.nx - 1; ++i) {
+      float fs[L::Q], rho, ux, uy, uz;
+      load_cell<L, Odd>(f, N, inner + i, nb, fs);
+      macroscopic<L>(fs, force, rho, ux, uy, uz);
+      const unsigned keep = 0u - unsigned(flag_type(flags[at + i]) != kSolid);
+      float* s = st + 4 * i;
+      s[0] = select_bits(keep, rho, s[0]), s[1] = select_bits(keep, ux, s[1]);
+      s[2] = select_bits(keep, uy, s[2]), s[3] = select_bits(keep, uz, s[3]);
+    }
   }
 };
 

@@ -238,6 +238,8 @@ class Solver {
   Index forced_count_ = 0;
   core::Buffer<Index, B> face_entries_;
   Index face_entry_count_ = 0;
+  core::Buffer<Index, B> face_rows_;  // the y and z faces' rows for FaceRowPrepass
+  Index face_row_count_ = 0;
   core::Buffer<float, B> face_state_;
   core::Buffer<float, B> face_profile_;
   bool has_profile_ = false;

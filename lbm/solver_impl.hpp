@@ -273,7 +273,7 @@ void Solver<L, B>::commit_geometry() {
   near_host_ = std::move(near);
 
   // face planes of the open faces that need the neighbour state
-  std::vector<Index> entries;
+  std::vector<Index> entries, rows;
   Index offset = 0;
   for (int f = 0; f < 6; ++f) {
     face_offset_[f] = offset;
@@ -293,7 +293,15 @@ void Solver<L, B>::commit_geometry() {
         if (((x_face_state_by_rows() >> f) & 1) && x[1] >= 1 && x[1] <= n[1] - 2 && x[2] >= 1 &&
             x[2] <= n[2] - 2)
           continue;
+        // the y and z faces between the x ends: FaceRowPrepass, a row at a time
+        if (a > 0 && x[0] >= 1 && x[0] <= n[0] - 2) continue;
         entries.push_back((p << 3) | f);
+      }
+    // the rows of a y or z face, but those solid throughout
+    if (a > 0 && cfg_.faces[f] != FaceKind::Equilibrium && g.nx >= 3)
+      for (int r = 0; r < n[a == 1 ? 2 : 1]; ++r) {
+        const int j = a == 1 ? ((f & 1) ? g.ny - 1 : 0) : r, k = a == 2 ? ((f & 1) ? g.nz - 1 : 0) : r;
+        if (types[std::size_t(j + g.ny * k)] != 1u << kSolid) rows.push_back((Index(r) << 3) | f);
       }
     offset += plane;
   }
@@ -311,6 +319,9 @@ void Solver<L, B>::commit_geometry() {
   face_entry_count_ = Index(entries.size());
   face_entries_ = core::Buffer<Index, B>(face_entry_count_);
   face_entries_.copy_from_host(entries.data(), face_entry_count_);
+  face_row_count_ = Index(rows.size());
+  face_rows_ = core::Buffer<Index, B>(face_row_count_);
+  face_rows_.copy_from_host(rows.data(), face_row_count_);
   geometry_committed_ = true;
   links_stale_ = true;
 }
@@ -621,6 +632,13 @@ void Solver<L, B>::step() {
     with_parity(odd, [&]<bool Odd>() {
       FacePrepass<L, Odd> k{f, flags, entries, g, open, {p.force[0], p.force[1], p.force[2]}};
       core::for_each_index(backend, face_entry_count_, k);
+    });
+  }
+  if (face_row_count_ > 0) {
+    const Index* rows = face_rows_.data();
+    with_parity(odd, [&]<bool Odd>() {
+      FaceRowPrepass<L, Odd> k{f, flags, rows, g, open, {p.force[0], p.force[1], p.force[2]}};
+      core::for_each_index(backend, face_row_count_, k);
     });
   }
 
