@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#include <type_traits>
 #include <utility>
 
 namespace gyro::core {
@@ -75,28 +76,32 @@ void for_each_cell(B, Box3 b, F f) {
   }
 }
 
-/// For every row (j, k) of the box, even where its i range is empty: ends.begin(j, k), then f(i, j, k)
-/// along the row as for_each_cell does unless begin returned true (it has done the row; on a device
-/// f runs on every row all the same and must leave such a row as begin wrote it), then ends(j, k). On the
-/// host in one pass, while the row's data are in cache (the ends of a row that wraps cannot join its
-/// vectorized loop, and a pass of their own would miss the cache on every one of their strided accesses); on
-/// a device as three kernels in that order.
-template <class B, class F, class E>
-void for_each_cell_with_row_ends(B, Box3 b, F f, E ends) {
+/// What the row-end functor's begin(j, k) tells for_each_cell_with_row_ends about row (j, k): skip
+/// its cells (begin has done them), or run the lean functor on [lo, hi) and the full one on the rest
+/// of the row's i range.
+struct RowPlan {
+  bool skip = false;
+  int lo = 0, hi = 0;
+};
+
+namespace detail {
+template <bool Split, class B, class F, class G, class E>
+void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
   const int i0 = b.lo[0], i1 = b.hi[0], j0 = b.lo[1], j1 = b.hi[1], k0 = b.lo[2], k1 = b.hi[2];
   if (j1 <= j0 || k1 <= k0) return;
   if constexpr (B::on_device) {
 #pragma omp target teams distribute parallel for collapse(2)
     for (int k = k0; k < k1; ++k)
-      for (int j = j0; j < j1; ++j) ends.begin(j, k);
-    for_each_cell(B{}, b, f);
+      for (int j = j0; j < j1; ++j) (void)ends.begin(j, k);
+    for_each_cell(B{}, b, full);
 #pragma omp target teams distribute parallel for collapse(2)
     for (int k = k0; k < k1; ++k)
       for (int j = j0; j < j1; ++j) ends(j, k);
   } else {
 #pragma omp parallel
     {
-      const F fl = f;  // thread-local copies, as in for_each_cell
+      const F fl = lean;  // thread-local copies, as in for_each_cell
+      const G gl = full;
       const E el = ends;
       // rows dealt out 16 at a time: whole blocks of the box (the ground's solid layers, which store
       // nothing) are cheaper than fluid, and one contiguous share per thread left one thread idle for
@@ -104,14 +109,46 @@ void for_each_cell_with_row_ends(B, Box3 b, F f, E ends) {
 #pragma omp for collapse(2) schedule(static, 16)
       for (int k = k0; k < k1; ++k)
         for (int j = j0; j < j1; ++j) {
-          if (!el.begin(j, k)) {
+          const RowPlan r = el.begin(j, k);
+          if (!r.skip) {
+            int lo = i0, hi = i1;
+            if constexpr (Split) {
+              lo = r.lo < i0 ? i0 : (r.lo > i1 ? i1 : r.lo);
+              hi = r.hi < lo ? lo : (r.hi > i1 ? i1 : r.hi);
+              // the two stretches off [lo, hi), with one copy of the full functor's loop
+#pragma GCC unroll 1
+              for (int s = 0; s < 2; ++s) {
+                const int a = s ? hi : i0, e = s ? i1 : lo;
 #pragma omp simd
-            for (int i = i0; i < i1; ++i) fl(i, j, k);
+                for (int i = a; i < e; ++i) gl(i, j, k);
+              }
+            }
+#pragma omp simd
+            for (int i = lo; i < hi; ++i) fl(i, j, k);
           }
           el(j, k);
         }
     }
   }
+}
+}  // namespace detail
+
+/// For every row (j, k) of the box, even where its i range is empty: ends.begin(j, k), then the row's
+/// cells, then ends(j, k). The cells: none if begin's plan says skip (it has done the row); else
+/// `lean` on the plan's [lo, hi) and `full` on the rest of the row, as for_each_cell does. The plan
+/// is an optimisation only: `full`
+/// must be right on every cell of the box (a device runs it on all of them, and must leave a skipped
+/// row as begin wrote it), and `lean` on the cells of [lo, hi). On the host in one pass, while the row's data
+/// are in cache (the ends of a row that wraps cannot join its vectorized loop, and a pass of their own would
+/// miss the cache on every one of their strided accesses); on a device as three kernels in that order.
+template <class B, class F, class G, class E>
+void for_each_cell_with_row_ends(B, Box3 b, F lean, G full, E ends) {
+  detail::row_ends_pass<true>(B{}, b, lean, full, ends);
+}
+/// The same with one functor for every cell (the plan's range is not read).
+template <class B, class F, class E>
+void for_each_cell_with_row_ends(B, Box3 b, F f, E ends) {
+  detail::row_ends_pass<false>(B{}, b, f, f, ends);
 }
 
 template <class B, class F>

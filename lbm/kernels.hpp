@@ -211,12 +211,15 @@ GYRO_INLINE void load_cell(const float* f, Index N, Index n, Neighbours<L> nb, f
 /// Every cell of the box is loaded and collided; cells with any flag bit set (solid or special) store
 /// back what they loaded (a bitwise select), and SpecialStep updates the special ones. Loading and
 /// storing their slots is harmless: in esoteric pull no other cell touches them in this step.
-/// Two variants, to keep the number of kernels (and the solver's compile time) down: the lean one
-/// for a case with no uniform force and no sponge, and the one the flights take (Force), with the
-/// uniform force and the sponge: cells whose only flag is the sponge bit are relaxed here after the
-/// collision, as SpecialStep relaxes them (same rate, same populations), branch-free, sigma = 0
-/// outside the layer (or everywhere, with no sponge: it costs a few per cent of the step).
-template <class L, class Op, bool Les, bool Odd, bool Force>
+/// Three variants, to keep the number of kernels (and the solver's compile time) down: the lean one
+/// for a case with no uniform force and no sponge; Force, with the uniform force (Guo terms); and
+/// Force with Sponged, the one the flights take on the cells near their far-field faces: cells whose
+/// only flag is the sponge bit are relaxed here after the collision, as SpecialStep relaxes them
+/// (same rate, same populations), branch-free, sigma = 0 outside the layer. Sponged runs only on the
+/// stretches of each row that hold sponge cells (RowEndStep::begin's plan): on every cell, with a
+/// zero rate off the layer, it made the forced step 1.21–1.25× the lean one instead of 1.08–1.11×
+/// (128³ D3Q19 TRT, 2 threads, 2026-12-17).
+template <class L, class Op, bool Les, bool Odd, bool Force, bool Sponged = false>
 struct BulkStep {
   float* f;
   const Flag* flags;
@@ -247,7 +250,7 @@ struct BulkStep {
     for (int q = 0; q < L::Q; ++q) in[q] = fs[q];
     collide<L, Op, Les, Force>(fs, p, p.force[0], p.force[1], p.force[2]);
     const Flag fl = flags[n];
-    if constexpr (Force) {
+    if constexpr (Sponged) {
       // the mask is a product, not a conditional: GCC does not if-convert (speculate) float
       // arithmetic under -ftrapping-math, and the branch would keep the loop from vectorizing. Nor
       // float(bool): GCC 12 makes it a branch too; the bit as an integer 0 or 1 converts branch-free
@@ -298,12 +301,15 @@ inline void open_cell_state(const OpenFaces& open, const Grid& g, int i, int j, 
 /// the row's bulk loop while the row is in cache (core::for_each_cell_then_row_ends): plain fluid as
 /// the bulk does it, with the x wrap resolved per row; open cells write their face's equilibrium.
 /// Forced fluid end cells are left to the forced-list pass.
-template <class L, class Op, bool Les, bool Odd, bool Force>
+template <class L, class Op, bool Les, bool Odd, bool Force, bool Sponged = false>
 struct RowEndStep {
-  BulkStep<L, Op, Les, Odd, Force> bulk;
+  BulkStep<L, Op, Les, Odd, Force, Sponged> bulk;  // the full variant: the row's end cells, its sponge
   OpenFaces open;
   const std::uint8_t* row_types;  // per row (j + ny k): bit t set if a cell between its x ends has type t
   int x_state = 0;  // bit f (x− 0, x+ 1): the face state of x face f is found here, not by FacePrepass
+  // per row, the cells [lo, hi) between its x ends without the sponge bit (2 ints a row); the plan
+  // gives them to the bulk variant without the sponge. Null when the bulk has one variant only
+  const int* lean_span = nullptr;
 
   /// Before the row's bulk loop, while the cell one in from each x end still holds its pre-step
   /// populations (no other cell touches them in esoteric pull): the state the x faces' open cells
@@ -313,8 +319,9 @@ struct RowEndStep {
   /// commit_geometry makes them so) written here by open_row; true then, and the row's bulk loop is
   /// skipped. So is a row solid between its x ends (the ground's layers): the bulk would store back
   /// every population it loads there.
-  bool begin(int j, int k) const {
-    const unsigned types = row_types[j + Index(bulk.g.ny) * k];
+  core::RowPlan begin(int j, int k) const {
+    const Index row = j + Index(bulk.g.ny) * k;
+    const unsigned types = row_types[row];
     const int face = row_face(j, k);
     if (face >= 0) {
       if (types == 1u << kOpen) {
@@ -322,10 +329,12 @@ struct RowEndStep {
       } else if (types != 1u << kSolid) {
         open_row<true>(face, j, k);
       }
-      return true;
+      return {true, 0, 0};
     }
     x_face_state(j, k);
-    return types == 1u << kSolid;
+    if (types == 1u << kSolid) return {true, 0, 0};
+    if (lean_span) return {false, lean_span[2 * row], lean_span[2 * row + 1]};
+    return {false, 1, bulk.g.nx - 1};
   }
 
   /// The open y or z face the row (j, k) lies on, first in face_of's order, or −1.

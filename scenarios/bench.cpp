@@ -38,10 +38,20 @@ double measure_copy_bandwidth_gb_s(int threads) {
 
 namespace {
 
-/// `frame`: the aircraft frame as the coupled simulation runs it — every face far field, the ground
-/// a moving plane 0.3 of the way up, and set_frame / set_ground called before every step.
+/// The aircraft frame's acceleration in the benchmark (lattice units): its uniform force −ρ∞ a is
+/// the forced periodic reference's too.
+constexpr double kFrameAcceleration = 1e-6;
+
+/// Setup::Frame: the aircraft frame as the coupled simulation runs it (the takeoff scenarios' far
+/// field) — every face far field with a 4-cell sponge in front, inflow faces included, the ground a
+/// moving plane 0.3 of the way up, and set_frame / set_ground called before every step.
+/// Setup::PeriodicForced: the periodic box with the frame's uniform force, the bulk step the frame's
+/// boundary work is measured against (the force is the frame's, but it acts on every fluid cell).
+enum class Setup { Periodic, PeriodicForced, Frame };
+
 template <class L>
-BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, bool frame) {
+BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, Setup setup) {
+  const bool frame = setup == Setup::Frame;
   omp_set_num_threads(threads);
   lbm::SolverConfig cfg;
   cfg.extent = {size, size, size};
@@ -51,8 +61,11 @@ BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, 
   if (frame) {
     cfg.faces.fill(lbm::FaceKind::FarField);
     cfg.u_inf = {-0.05, 0.0, 0.0};
+    cfg.sponge_cells = 4;
+    cfg.sponge_inflow = true;
   }
   lbm::Solver<L> s(cfg);
+  if (setup == Setup::PeriodicForced) s.set_uniform_force({-kFrameAcceleration, 0, 0});  // −ρ∞ a, ρ∞ = 1
   const double z0 = 0.3 * size + 0.25;
   if (frame) s.set_ground(z0, {-0.05, 0, 0});
   s.initialize_uniform(1.0, {0.05, 0.02, 0.01});
@@ -62,8 +75,9 @@ BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, 
       if (frame) {
         const auto t0 = Clock::now();
         const long t = s.step_count();
-        s.set_frame({-0.05 - 1e-6 * t, 0, 0}, {1e-6, 0, 0});            // slowly accelerating
-        s.set_ground(z0 - 1e-4 * double(t), {-0.05 - 1e-6 * t, 0, 0});  // slowly climbing
+        const double u = -0.05 - kFrameAcceleration * double(t);  // slowly accelerating
+        s.set_frame({u, 0, 0}, {kFrameAcceleration, 0, 0});
+        s.set_ground(z0 - 1e-4 * double(t), {u, 0, 0});  // slowly climbing
         setters += std::chrono::duration<double>(Clock::now() - t0).count();
       }
       s.step();
@@ -83,7 +97,7 @@ BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, 
   s.check_health();
   BenchRow r;
   r.lattice = L::name;
-  r.setup = frame ? "aircraft_frame" : "periodic";
+  r.setup = frame ? "aircraft_frame" : (setup == Setup::PeriodicForced ? "periodic_forced" : "periodic");
   r.cells = long(s.grid().n_cells);
   r.threads = threads;
   r.steps = steps;
@@ -118,22 +132,22 @@ std::vector<BenchRow> run_bench(const BenchOptions& o) {
     for (int size : o.sizes)
       for (int t : o.threads) {
         const BenchRow r = lattice == "D3Q27"
-                               ? bench_one<lbm::D3Q27>(size, t, bandwidth[t], o.min_seconds, false)
-                               : bench_one<lbm::D3Q19>(size, t, bandwidth[t], o.min_seconds, false);
+                               ? bench_one<lbm::D3Q27>(size, t, bandwidth[t], o.min_seconds, Setup::Periodic)
+                               : bench_one<lbm::D3Q19>(size, t, bandwidth[t], o.min_seconds, Setup::Periodic);
         core::log_info("bench: {} {}^3 {} thread(s): {:.1f} MLUPS", r.lattice, size, t, r.mlups);
         rows.push_back(r);
       }
-  // Cost of the aircraft frame (far-field faces, moving ground, per-step frame updates) against the
-  // periodic box: D3Q19 at 128^3 (or the nearest size asked for) on the most threads, in three
-  // interleaved pairs so that drift of the shared machine hits both alike.
+  // Cost of the aircraft frame (far-field faces and their sponge, moving ground, per-step frame
+  // updates) against the periodic box with the same uniform force: D3Q19 at 128^3 (or the nearest size asked
+  // for) on the most threads, in three interleaved pairs so that drift of the shared machine hits both alike.
   if (o.frame_overhead && !o.sizes.empty()) {
     int size = o.sizes.front();
     for (int n : o.sizes)
       if (std::abs(n - 128) < std::abs(size - 128)) size = n;
     const int t = *std::max_element(o.threads.begin(), o.threads.end());
     for (int pair = 0; pair < 3; ++pair)
-      for (bool frame : {false, true}) {
-        BenchRow r = bench_one<lbm::D3Q19>(size, t, bandwidth[t], o.min_seconds, frame);
+      for (Setup setup : {Setup::PeriodicForced, Setup::Frame}) {
+        BenchRow r = bench_one<lbm::D3Q19>(size, t, bandwidth[t], o.min_seconds, setup);
         r.pair = pair + 1;
         core::log_info("bench: frame pair {}: D3Q19 {}^3 {} {:.1f} MLUPS", pair + 1, size, r.setup, r.mlups);
         rows.push_back(r);
@@ -184,13 +198,14 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool json) {
     s += core::fmt("{:<9} {:<15} {:<11} {:<8} {:<8.1f} {:<7.0f} {:<10.1f} {:<12.1f} {:<9.2f} {:.3f}\n",
                    r.lattice, r.setup, r.cells, r.threads, r.mlups, r.bytes_per_cell, r.bandwidth_gb_s,
                    r.bandwidth_gb_s * 1e3 / r.bytes_per_cell, r.fraction_of_limit, r.special_fraction);
-  // the frame's cost: mean over the pairs of (periodic time / frame time) − 1 per step; the same
-  // against the periodic step scaled to the frame's non-solid cells (the bulk work the frame does,
-  // its ground's solid rows skipped); and the boundary parts' own time against the frame's bulk pass
+  // the frame's cost: mean over the pairs of (frame time / forced periodic time) − 1 per step; the
+  // same against the forced periodic step scaled to the frame's non-solid cells (the bulk work the
+  // frame does, its ground's solid rows skipped: issue 3's measure); and the boundary parts' own time
+  // against the frame's bulk pass
   double ratio = 0, over_fluid = 0, fluid = 1, parts[4] = {0, 0, 0, 0};
   int pairs = 0;
   for (std::size_t a = 0; a + 1 < rows.size(); ++a)
-    if (rows[a].pair > 0 && rows[a].setup == "periodic" && rows[a + 1].setup == "aircraft_frame") {
+    if (rows[a].pair > 0 && rows[a].setup == "periodic_forced" && rows[a + 1].setup == "aircraft_frame") {
       const BenchRow& fr = rows[a + 1];
       ratio += rows[a].mlups / fr.mlups;
       over_fluid += rows[a].mlups / fr.mlups / fr.fluid_fraction;
@@ -202,18 +217,19 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool json) {
   if (pairs > 0) {
     for (double& x : parts) x *= 100.0 / pairs;
     s += core::fmt(
-        "aircraft frame (far field + moving ground): step time {:+.1f} % against the periodic step ({} "
-        "pairs; "
-        "the bulk loop skips its ground's solid rows)\n",
+        "aircraft frame (far field with sponge + moving ground): step time {:+.1f} % against the "
+        "periodic step with the same uniform force ({} pairs; the bulk loop skips its ground's solid "
+        "rows)\n",
         (ratio / pairs - 1.0) * 100.0, pairs);
     s += core::fmt(
-        "aircraft frame: boundary work (ground and far field) {:+.1f} % against the periodic step "
-        "scaled to its {:.1f} % non-solid cells (all the frame does beyond their bulk update)\n",
+        "aircraft frame: boundary work (ground and far field) {:+.1f} % against the forced periodic "
+        "step scaled to its {:.1f} % non-solid cells (all the frame does beyond their bulk update)\n",
         (over_fluid / pairs - 1.0) * 100.0, fluid * 100.0);
     s += core::fmt(
         "aircraft frame: boundary parts take {:.1f} % of its bulk pass (face pre-pass {:.1f}, "
         "wall links {:.1f}, special list {:.1f}, set_frame + set_ground {:.1f}; not counted, as they "
-        "run inside the bulk pass: the open x-end cells and the x faces' state off their edges)\n",
+        "run inside the bulk pass: the open x-end cells, the x faces' state off their edges and the "
+        "sponge)\n",
         parts[0] + parts[1] + parts[2] + parts[3], parts[0], parts[1], parts[2], parts[3]);
   }
   return s;

@@ -17,7 +17,7 @@ struct BenchOptions {
 
 struct BenchRow {
   std::string lattice;
-  std::string setup;  // "periodic" or "aircraft_frame"
+  std::string setup;  // "periodic", "periodic_forced" (the frame pairs' reference) or "aircraft_frame"
   int pair = 0;       // 1…3 for the interleaved frame-overhead pairs, 0 otherwise
   long cells;
   int threads;

@@ -18,6 +18,29 @@ struct CountCells {
     hits[e.linear(i, j, k)] += 1;
   }
 };
+// adds `by` to the cell's count: the lean functor 1, the full one 10
+struct MarkCells {
+  int* hits;
+  Extent3 e;
+  int by;
+  void operator()(int i, int j, int k) const {
+#pragma omp atomic
+    hits[e.linear(i, j, k)] += by;
+  }
+};
+// row (j, k): skipped where j + k is a multiple of 3, else lean on [lo, hi) below, and each row's
+// end hook counts 100 on its cell i = 0 (outside the box)
+struct PlanRows {
+  int* hits;
+  Extent3 e;
+  static int lo(int j, int k) { return 1 + 5 * j + k; }
+  static int hi(int j, int k) { return 39 - 3 * k - j; }
+  RowPlan begin(int j, int k) const { return {(j + k) % 3 == 0, lo(j, k), hi(j, k)}; }
+  void operator()(int j, int k) const {
+#pragma omp atomic
+    hits[e.linear(0, j, k)] += 100;
+  }
+};
 struct Square {
   double operator()(Index n) const { return double(n) * double(n); }
 };
@@ -54,6 +77,50 @@ TYPED_TEST(BackendTest, ForEachCellVisitsEachCellOfTheBoxOnce) {
         const bool inside = i >= 1 && i < 6 && k >= 1;
         EXPECT_EQ(host[std::size_t(e.linear(i, j, k))], inside ? 1 : 0) << i << " " << j << " " << k;
       }
+}
+
+// The row plan: every cell of a row that is not skipped is done once, by the lean functor on the
+// plan's range and by the full one elsewhere on the host, by the full one everywhere on a device (the plan
+// only saves work). A skipped row's cells get nothing on the host; the row hook runs once on every row.
+TYPED_TEST(BackendTest, RowPlanSplitsEachRowBetweenTheLeanAndTheFullFunctor) {
+  const Extent3 e{40, 5, 3};
+  Buffer<int, TypeParam> hits(e.cells());
+  std::vector<int> zero(std::size_t(e.cells()), 0), host(std::size_t(e.cells()));
+  hits.copy_from_host(zero.data(), e.cells());
+  const Box3 box{{1, 0, 0}, {39, 5, 3}};
+  for_each_cell_with_row_ends(TypeParam{}, box, MarkCells{hits.data(), e, 1}, MarkCells{hits.data(), e, 10},
+                              PlanRows{hits.data(), e});
+  hits.copy_to_host(host.data(), e.cells());
+  int lean_rows = 0;
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 5; ++j) {
+      const int at0 = host[std::size_t(e.linear(0, j, k))];
+      EXPECT_EQ(at0, 100) << "row hook, row " << j << " " << k;
+      const bool skip = !TypeParam::on_device && (j + k) % 3 == 0;
+      int first = -1, last = -1, lean = 0;
+      for (int i = 1; i < 39; ++i) {
+        const int h = host[std::size_t(e.linear(i, j, k))];
+        if (skip) {
+          EXPECT_EQ(h, 0) << i << " " << j << " " << k;
+          continue;
+        }
+        EXPECT_TRUE(h == 1 || h == 10) << "done once: " << h << " at " << i << " " << j << " " << k;
+        if (h == 1) {
+          if (first < 0) first = i;
+          last = i, ++lean;
+        }
+      }
+      EXPECT_EQ(host[std::size_t(e.linear(39, j, k))], 0);  // outside the box
+      if (skip || lean == 0) continue;
+      ++lean_rows;
+      EXPECT_FALSE(TypeParam::on_device);
+      EXPECT_EQ(lean, last - first + 1) << "one stretch, row " << j << " " << k;
+      EXPECT_EQ(first, PlanRows::lo(j, k));
+      EXPECT_EQ(last, PlanRows::hi(j, k) - 1);
+    }
+  if (!TypeParam::on_device) {
+    EXPECT_EQ(lean_rows, 10);  // the 15 rows less the 5 skipped ones: every plan here has lo < hi
+  }
 }
 
 TYPED_TEST(BackendTest, ReductionsMatchClosedForms) {
