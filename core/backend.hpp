@@ -16,7 +16,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <new>
-#include <type_traits>
 #include <utility>
 
 namespace gyro::core {
@@ -136,11 +135,11 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
 /// For every row (j, k) of the box, even where its i range is empty: ends.begin(j, k), then the row's
 /// cells, then ends(j, k). The cells: none if begin's plan says skip (it has done the row); else
 /// `lean` on the plan's [lo, hi) and `full` on the rest of the row, as for_each_cell does. The plan
-/// is an optimisation only: `full`
-/// must be right on every cell of the box (a device runs it on all of them, and must leave a skipped
-/// row as begin wrote it), and `lean` on the cells of [lo, hi). On the host in one pass, while the row's data
-/// are in cache (the ends of a row that wraps cannot join its vectorized loop, and a pass of their own would
-/// miss the cache on every one of their strided accesses); on a device as three kernels in that order.
+/// is an optimisation only: `full` must be right on every cell of the box (a device runs it on all
+/// of them, and must leave a skipped row as begin wrote it), and `lean` on the cells of [lo, hi). On
+/// the host in one pass, while the row's data are in cache (the ends of a row that wraps cannot join
+/// its vectorized loop, and a pass of their own would miss the cache on every one of their strided
+/// accesses); on a device as three kernels in that order.
 template <class B, class F, class G, class E>
 void for_each_cell_with_row_ends(B, Box3 b, F lean, G full, E ends) {
   detail::row_ends_pass<true>(B{}, b, lean, full, ends);

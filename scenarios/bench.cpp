@@ -65,7 +65,8 @@ BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, 
     cfg.sponge_inflow = true;
   }
   lbm::Solver<L> s(cfg);
-  if (setup == Setup::PeriodicForced) s.set_uniform_force({-kFrameAcceleration, 0, 0});  // −ρ∞ a, ρ∞ = 1
+  // the frame's force −ρ∞ a, with ρ∞ = 1
+  if (setup == Setup::PeriodicForced) s.set_uniform_force({-kFrameAcceleration, 0, 0});
   const double z0 = 0.3 * size + 0.25;
   if (frame) s.set_ground(z0, {-0.05, 0, 0});
   s.initialize_uniform(1.0, {0.05, 0.02, 0.01});
@@ -138,8 +139,9 @@ std::vector<BenchRow> run_bench(const BenchOptions& o) {
         rows.push_back(r);
       }
   // Cost of the aircraft frame (far-field faces and their sponge, moving ground, per-step frame
-  // updates) against the periodic box with the same uniform force: D3Q19 at 128^3 (or the nearest size asked
-  // for) on the most threads, in three interleaved pairs so that drift of the shared machine hits both alike.
+  // updates) against the periodic box with the same uniform force: D3Q19 at 128^3 (or the nearest
+  // size asked for) on the most threads, in three interleaved pairs so that drift of the shared
+  // machine hits both alike.
   if (o.frame_overhead && !o.sizes.empty()) {
     int size = o.sizes.front();
     for (int n : o.sizes)

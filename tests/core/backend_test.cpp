@@ -80,8 +80,9 @@ TYPED_TEST(BackendTest, ForEachCellVisitsEachCellOfTheBoxOnce) {
 }
 
 // The row plan: every cell of a row that is not skipped is done once, by the lean functor on the
-// plan's range and by the full one elsewhere on the host, by the full one everywhere on a device (the plan
-// only saves work). A skipped row's cells get nothing on the host; the row hook runs once on every row.
+// plan's range and by the full one elsewhere on the host, by the full one everywhere on a device
+// (the plan only saves work). A skipped row's cells get nothing on the host; the row hook runs once
+// on every row.
 TYPED_TEST(BackendTest, RowPlanSplitsEachRowBetweenTheLeanAndTheFullFunctor) {
   const Extent3 e{40, 5, 3};
   Buffer<int, TypeParam> hits(e.cells());
