@@ -18,6 +18,8 @@
 #include <new>
 #include <utility>
 
+#include "core/pragma.hpp"
+
 namespace gyro::core {
 
 using Index = std::int64_t;
@@ -83,7 +85,40 @@ struct RowPlan {
   int lo = 0, hi = 0;
 };
 
+/// Cells per vector of the host's row loops: 8 floats fill an AVX2 register, what GCC 12 picks for
+/// the bulk step with -march=native on AVX2 and AVX-512 machines (it prefers 256-bit vectors); on a
+/// narrower ISA a block is two vectors or more and stays right, only a little less tight.
+inline constexpr int kHostVectorCells = 8;
+
 namespace detail {
+/// Host: cells [lo, hi) of row (j, k) in whole vectors of kHostVectorCells cells: the whole blocks
+/// as one loop, then, if cells are left, one last block that ends at hi (or starts at a0 where the
+/// stretch is shorter than a block), run as one vector by `f.masked(i, j, k, on)` with only the cells
+/// not yet done switched on. A cell switched off must leave memory as it found it (an esoteric-pull
+/// cell stores back what it loaded), and f must be right on every cell of [a0, a1), the box's i
+/// range: the last block reaches back into it. Without it the loop's remainder, up to 7 cells of
+/// every row (and all of a sponge's 3-cell stretches), ran GCC's scalar copy of the loop at about a
+/// vector's cost per cell (docs/BENCHMARKS.md, "The flag word, the slot pad, whole vectors"). A box
+/// narrower than a block takes the plain loop.
+template <class F>
+GYRO_INLINE void row_in_blocks(const F& f, int lo, int hi, int a0, int a1, int j, int k) {
+  constexpr int W = kHostVectorCells;
+  if (a1 - a0 < W) {
+#pragma omp simd
+    for (int i = lo; i < hi; ++i) f(i, j, k);
+    return;
+  }
+  // the whole blocks as one loop (its count a multiple of W: GCC's remainder code never runs)
+  const int v = lo + (hi - lo) / W * W;
+#pragma omp simd
+  for (int i = lo; i < v; ++i) f(i, j, k);
+  if (v == hi) return;
+  const int base = hi - W < a0 ? a0 : hi - W;
+  // `&`, not `&&`: the short circuit is control flow, which keeps GCC from vectorizing the loop
+#pragma omp simd
+  for (int b = 0; b < W; ++b) f.masked(base + b, j, k, (base + b >= v) & (base + b < hi));
+}
+
 template <bool Split, class B, class F, class G, class E>
 void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
   const int i0 = b.lo[0], i1 = b.hi[0], j0 = b.lo[1], j1 = b.hi[1], k0 = b.lo[2], k1 = b.hi[2];
@@ -116,14 +151,9 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
               hi = r.hi < lo ? lo : (r.hi > i1 ? i1 : r.hi);
               // the two stretches off [lo, hi), with one copy of the full functor's loop
 #pragma GCC unroll 1
-              for (int s = 0; s < 2; ++s) {
-                const int a = s ? hi : i0, e = s ? i1 : lo;
-#pragma omp simd
-                for (int i = a; i < e; ++i) gl(i, j, k);
-              }
+              for (int s = 0; s < 2; ++s) row_in_blocks(gl, s ? hi : i0, s ? i1 : lo, i0, i1, j, k);
             }
-#pragma omp simd
-            for (int i = lo; i < hi; ++i) fl(i, j, k);
+            row_in_blocks(fl, lo, hi, i0, i1, j, k);
           }
           el(j, k);
         }
@@ -139,7 +169,9 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
 /// of them, and must leave a skipped row as begin wrote it), and `lean` on the cells of [lo, hi). On
 /// the host in one pass, while the row's data are in cache (the ends of a row that wraps cannot join
 /// its vectorized loop, and a pass of their own would miss the cache on every one of their strided
-/// accesses); on a device as three kernels in that order.
+/// accesses), in whole vectors: both functors also take `masked(i, j, k, on)`, which is the call
+/// itself where on and must leave memory untouched where not, on any cell of the box (see
+/// row_in_blocks); on a device as three kernels in that order.
 template <class B, class F, class G, class E>
 void for_each_cell_with_row_ends(B, Box3 b, F lean, G full, E ends) {
   detail::row_ends_pass<true>(B{}, b, lean, full, ends);

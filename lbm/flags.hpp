@@ -1,12 +1,17 @@
 #pragma once
-/// lbm/flags.hpp — one byte of cell flags (1 B/cell of memory traffic in the bulk kernel).
+/// lbm/flags.hpp — a 32-bit word of cell flags per cell (4 B/cell of memory traffic in the bulk
+/// kernel), of which 8 bits are used. A word, not a byte: the bulk loop reads each cell's flags, and
+/// GCC 12 picks its vectorization factor from the narrowest type in the loop, so a byte made it 32
+/// cells wide (4 AVX2 registers per population, spilled) with up to 31 cells of each row left to the
+/// scalar copy; 128³ ran at 0.6× the speed of 130 × 128 × 128. With a word the loop is 8 cells wide
+/// (docs/BENCHMARKS.md, "The flag word, the slot pad, whole vectors").
 ///   bits 0–1  type: fluid, solid (half-way bounce-back wall), open (domain-face far-field cell)
 ///   bit  2    near-solid: at least one neighbour is solid (bounce-back links to handle)
 ///   bit  3    forced: the cell is in the sparse force list this step
 ///   bit  4    x edge: first or last cell of an x row (its x neighbours wrap periodically)
 ///   bits 5–7  material of a solid cell (0 = fixed wall, 1–7 bodies with their own motion/loads);
 ///             for a non-solid cell bit 5 marks the sponge layer
-/// A cell whose byte is 0 is plain interior fluid and takes the vectorized bulk path, as does a fluid
+/// A cell whose word is 0 is plain interior fluid and takes the vectorized bulk path, as does a fluid
 /// cell whose only bits are the sponge bit (the bulk kernel relaxes it) and the near-solid bit (its
 /// wall populations are put in place before the step, lbm/links.hpp). The x-edge cells are done by
 /// the row-end kernel right after their row; every other non-solid cell is on the sparse "special"
@@ -15,7 +20,7 @@
 
 namespace gyro::lbm {
 
-using Flag = std::uint8_t;
+using Flag = std::uint32_t;
 
 inline constexpr Flag kNoFlags = 0x00;
 inline constexpr Flag kTypeMask = 0x03;

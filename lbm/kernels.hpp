@@ -2,7 +2,7 @@
 /// lbm/kernels.hpp — the per-cell kernels of one LBM step, as trivially copyable functors that the
 /// core backend launches (AMReX/Oceananigans habit). No virtual calls, exceptions or containers.
 ///
-///   BulkStep     cells whose flag byte holds nothing but the sponge and near-solid bits, every row but
+///   BulkStep     cells whose flag word holds nothing but the sponge and near-solid bits, every row but
 ///                its two x ends: y/z wrap is resolved once per row, x neighbours are n ± 1, so the host
 ///                backend vectorizes it with contiguous loads;
 ///   RowEndStep   the two x ends of each row, right after the row's bulk loop (the bulk's update with
@@ -113,7 +113,7 @@ struct SparseForces {
 /// that come back from walls are in place once LinkPrepass has run (links.hpp).
 template <class L, bool Odd>
 inline void read_cell(const float* f, const Grid& g, int i, int j, int k, float (&fs)[L::Q]) {
-  const Index N = g.n_cells;
+  const Index N = g.slot;
   const Index n = g.linear(i, j, k);
   fs[0] = f[n];
   GYRO_UNROLL
@@ -126,7 +126,7 @@ inline void read_cell(const float* f, const Grid& g, int i, int j, int k, float 
 
 template <class L, bool Odd>
 inline void write_cell(float* f, const Grid& g, int i, int j, int k, const float (&fs)[L::Q]) {
-  const Index N = g.n_cells;
+  const Index N = g.slot;
   const Index n = g.linear(i, j, k);
   f[n] = fs[0];
   GYRO_UNROLL
@@ -228,20 +228,23 @@ struct BulkStep {
   Sponge<L> sponge;
 
   GYRO_INLINE void operator()(int i, int j, int k) const { update(i, j, k, g.ox, -g.ox, kNoFlags); }
+  /// A lane of the host's row blocks (core::detail::row_in_blocks): the cell where `on`, else its
+  /// populations stored back as they were loaded (the skipped cell's path below).
+  GYRO_INLINE void masked(int i, int j, int k, bool on) const { update(i, j, k, g.ox, -g.ox, kNoFlags, on); }
 
   /// Pre-collision populations of cell n, `nb` its neighbours' offsets.
   GYRO_INLINE void load(Index n, Neighbours<L> nb, float (&fs)[L::Q]) const {
-    load_cell<L, Odd>(f, g.n_cells, n, nb, fs);
+    load_cell<L, Odd>(f, g.slot, n, nb, fs);
   }
   /// The same for cell (i, j, k) off the y and z faces' edges, whose neighbours need no wrap.
   GYRO_INLINE void load_inner(int i, int j, int k, float (&fs)[L::Q]) const {
     load(g.linear(i, j, k), Neighbours<L>{g.ox, -g.ox, g.oy, -g.oy, g.oz, -g.oz}, fs);
   }
 
-  /// One cell, its x neighbours at n + xp and n + xm; stored if it has no flag bit beyond `allowed`
-  /// and the sponge and near-solid bits.
-  GYRO_INLINE void update(int i, int j, int k, Index xp, Index xm, Flag allowed) const {
-    const Index N = g.n_cells;
+  /// One cell, its x neighbours at n + xp and n + xm; stored if `on` and it has no flag bit beyond
+  /// `allowed` and the sponge and near-solid bits.
+  GYRO_INLINE void update(int i, int j, int k, Index xp, Index xm, Flag allowed, bool on = true) const {
+    const Index N = g.slot;
     const Index n = g.linear(i, j, k);
     const Neighbours<L> nb = row_neighbours<L>(g, j, k, xp, xm);
     float fs[L::Q], in[L::Q];
@@ -263,7 +266,7 @@ struct BulkStep {
     // them, and every kernel that writes them runs before or after this pass, so they stay as they
     // are. A bitwise select and plain stores: with `if (stored) {...}` GCC 12 neither if-converts
     // the stores into masked ones nor vectorizes the loop (it ran scalar until 2026-12-17)
-    const unsigned keep = 0u - unsigned((fl & Flag(~(kSponge | kNearSolid | allowed))) == 0);
+    const unsigned keep = 0u - (unsigned(on) & unsigned((fl & Flag(~(kSponge | kNearSolid | allowed))) == 0));
     f[n] = select_bits(keep, fs[0], in[0]);
     GYRO_UNROLL
     for (int q = 1; q < L::Q; q += 2) {
@@ -355,7 +358,7 @@ struct RowEndStep {
   template <bool Mixed>
   void open_row(int face, int j, int k) const {
     const Grid& g = bulk.g;
-    const Index N = g.n_cells;
+    const Index N = g.slot;
     const Neighbours<L> nb = row_neighbours<L>(g, j, k, g.ox, -g.ox);
     // the face plane's index of cell (i, j, k) is i + row
     const Index row = open.offset[face] + (face < 4 ? Index(g.nx) * k : Index(g.nx) * j);
@@ -557,7 +560,7 @@ struct FaceRowPrepass {
     const int k = face / 2 == 2 ? ((face & 1) ? g.nz - 1 : 0) : r;
     const int ji = inward(open, j, g.ny, 1), ki = inward(open, k, g.nz, 2);
     const Neighbours<L> nb = row_neighbours<L>(g, ji, ki, g.ox, -g.ox);
-    const Index at = g.linear(0, j, k), inner = g.linear(0, ji, ki), N = g.n_cells;
+    const Index at = g.linear(0, j, k), inner = g.linear(0, ji, ki), N = g.slot;
     float* st = open.state + 4 * (open.offset[face] + Index(g.nx) * r);  // plane index i + nx r
 #pragma omp simd
     for (int i = 1; i < g.nx - 1; ++i) {

@@ -83,7 +83,7 @@ inline Index post_slot_of(Index N, Index n, Index along, int d) {
 /// The same with the neighbour found from the cell's coordinates.
 template <class L, bool Odd>
 inline Index post_slot(const Grid& g, int i, int j, int k, Index n, int d) {
-  return post_slot_of<Odd>(g.n_cells, n, g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d)), d);
+  return post_slot_of<Odd>(g.slot, n, g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d)), d);
 }
 /// Address the step after one of parity LastOdd reads f_d̄ of cell n from, for a link d into a wall:
 /// the other slot of the pair at the solid end (odd d), or at n itself (even d: its solid is n − c_d̄).
@@ -125,7 +125,7 @@ template <class L, bool LastOdd>
 struct LinkPrepass {
   float* f;
   const WallLink* table;
-  Index N;
+  Index N;  // slot stride, Grid::slot
   GroundPlane ground;
   WallMotion walls;
 

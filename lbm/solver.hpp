@@ -3,8 +3,8 @@
 /// memory, runs one step through the kernels of lbm/kernels.hpp, and reads results back.
 /// All quantities here are in lattice units (dx = dt = 1, ρ0 = 1); core::LatticeUnits converts.
 ///
-/// Memory per cell: Q·4 B populations (one copy, in-place streaming) + 1 B flags. The bulk step
-/// moves Q·8 + 1 bytes per cell update (read and write every population once, read the flag).
+/// Memory per cell: Q·4 B populations (one copy, in-place streaming) + 4 B flags. The bulk step
+/// moves Q·8 + 4 bytes per cell update (read and write every population once, read the flags).
 #include <array>
 #include <functional>
 #include <string>

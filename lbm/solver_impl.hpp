@@ -36,7 +36,7 @@ template <class L, class B>
 Solver<L, B>::Solver(const SolverConfig& config)
     : cfg_(config),
       grid_(Grid::make(config.extent)),
-      f_(Index(L::Q) * config.extent.cells()),
+      f_(Grid::population_floats(L::Q, config.extent.cells())),
       flags_(config.extent.cells()),
       flags_host_(std::size_t(config.extent.cells()), kFluid) {
   validate(cfg_);
@@ -123,7 +123,7 @@ void Solver<L, B>::refresh_links() const {
     if (wall_link_count_ > 0)
       with_parity(last_step_odd(), [&]<bool LastOdd>() {
         // it writes into the populations' wall slots, which hold nothing of the state (links.hpp)
-        LinkPrepass<L, LastOdd> k{f_.data(), wall_links_.data(), grid_.n_cells, ground_, walls_};
+        LinkPrepass<L, LastOdd> k{f_.data(), wall_links_.data(), grid_.slot, ground_, walls_};
         core::for_each_index(B{}, wall_link_count_, k);
       });
     profile_.link_prepass += since(t0);
@@ -396,7 +396,7 @@ template <class L, class B>
 void Solver<L, B>::initialize(
     const std::function<void(int, int, int, double&, std::array<double, 3>&)>& field) {
   const Grid& g = grid_;
-  std::vector<float> host(std::size_t(L::Q) * std::size_t(g.n_cells));
+  std::vector<float> host(std::size_t(f_.size()), 0.0f);  // the slots' pads stay 0
   for (int k = 0; k < g.nz; ++k)
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {

@@ -103,7 +103,7 @@ BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, 
   r.threads = threads;
   r.steps = steps;
   r.mlups = double(r.cells) * double(steps) / wall * 1e-6;
-  r.bytes_per_cell = double(L::Q) * 2.0 * sizeof(float) + 1.0;
+  r.bytes_per_cell = double(L::Q) * 2.0 * sizeof(float) + double(sizeof(lbm::Flag));
   r.bandwidth_gb_s = bandwidth;
   r.fraction_of_limit = r.mlups * 1e6 / (bandwidth * 1e9 / r.bytes_per_cell);
   r.special_fraction = double(s.special_cell_count()) / double(r.cells);

@@ -27,6 +27,11 @@ struct MarkCells {
 #pragma omp atomic
     hits[e.linear(i, j, k)] += by;
   }
+  // the host's row blocks: a lane switched off counts 1000, so that the test sees where they reach
+  void masked(int i, int j, int k, bool on) const {
+#pragma omp atomic
+    hits[e.linear(i, j, k)] += on ? by : 1000;
+  }
 };
 // row (j, k): skipped where j + k is a multiple of 3, else lean on [lo, hi) below, and each row's
 // end hook counts 100 on its cell i = 0 (outside the box)
@@ -105,8 +110,13 @@ TYPED_TEST(BackendTest, RowPlanSplitsEachRowBetweenTheLeanAndTheFullFunctor) {
           EXPECT_EQ(h, 0) << i << " " << j << " " << k;
           continue;
         }
-        EXPECT_TRUE(h == 1 || h == 10) << "done once: " << h << " at " << i << " " << j << " " << k;
-        if (h == 1) {
+        // lanes switched off (1000 each) may fall anywhere in the row's box, and only on the host
+        const int done = h % 1000;
+        EXPECT_TRUE(done == 1 || done == 10) << "done once: " << h << " at " << i << " " << j << " " << k;
+        if (TypeParam::on_device) {
+          EXPECT_LT(h, 1000);
+        }
+        if (done == 1) {
           if (first < 0) first = i;
           last = i, ++lean;
         }
@@ -122,6 +132,45 @@ TYPED_TEST(BackendTest, RowPlanSplitsEachRowBetweenTheLeanAndTheFullFunctor) {
   if (!TypeParam::on_device) {
     EXPECT_EQ(lean_rows, 10);  // the 15 rows less the 5 skipped ones: every plan here has lo < hi
   }
+}
+
+namespace {
+// counts per cell of a row: calls of the plain operator, lanes switched on, lanes switched off
+struct Lanes {
+  int* plain;
+  int* on;
+  int* off;
+  void operator()(int i, int, int) const { ++plain[i]; }
+  void masked(int i, int, int, bool lane_on) const { ++(lane_on ? on : off)[i]; }
+};
+}  // namespace
+
+// The host's row blocks (detail::row_in_blocks) for every stretch [lo, hi) of rows [a0, a1) of 1 to
+// 20 cells: each cell of the stretch done once and no lane outside the row; where the row holds a
+// block, the whole blocks by the plain call and the rest by one masked block of exactly W lanes (so
+// that the compiler can run it as one vector).
+TEST(RowBlocks, EachCellOfTheStretchOnceAndNoLaneOutsideTheRow) {
+  constexpr int W = kHostVectorCells, a0 = 3, n = 30;
+  for (int a1 = a0 + 1; a1 <= a0 + 20; ++a1)
+    for (int lo = a0; lo <= a1; ++lo)
+      for (int hi = lo; hi <= a1; ++hi) {
+        std::vector<int> plain(n, 0), on(n, 0), off(n, 0);
+        detail::row_in_blocks(Lanes{plain.data(), on.data(), off.data()}, lo, hi, a0, a1, 0, 0);
+        int lanes = 0, plain_calls = 0;
+        for (int i = 0; i < n; ++i) {
+          const bool in = i >= lo && i < hi, in_row = i >= a0 && i < a1;
+          EXPECT_EQ(plain[i] + on[i], in ? 1 : 0) << "cell " << i << " of [" << lo << ", " << hi << ")";
+          if (!in_row) {
+            EXPECT_EQ(off[i], 0) << "lane off the row [" << a0 << ", " << a1 << ") at " << i;
+          }
+          lanes += on[i] + off[i], plain_calls += plain[i];
+        }
+        if (a1 - a0 >= W) {
+          const int rest = (hi - lo) % W;
+          EXPECT_EQ(plain_calls, hi - lo - rest) << "[" << lo << ", " << hi << ")";
+          EXPECT_EQ(lanes, rest > 0 ? W : 0) << "[" << lo << ", " << hi << ")";
+        }
+      }
 }
 
 TYPED_TEST(BackendTest, ReductionsMatchClosedForms) {
