@@ -36,6 +36,26 @@ double measure_copy_bandwidth_gb_s(int threads) {
   return 2.0 * double(n) * sizeof(float) / best * 1e-9;
 }
 
+double measure_update_bandwidth_gb_s(int threads) {
+  omp_set_num_threads(threads);
+  const core::Index n = core::Index(128) << 20;  // 128 Mi floats = 512 MiB, the copy's footprint
+  core::Buffer<float, core::Host> a(n);
+  float* pa = a.data();
+#pragma omp parallel for schedule(static)
+  for (core::Index i = 0; i < n; ++i) pa[i] = 1.0f;
+  double best = 1e30;
+  // alternately ×2 and ×0.5: exact in binary, so the values stay 1 and 2
+  for (int r = 0; r < 10; ++r) {
+    const float s = r % 2 ? 0.5f : 2.0f;
+    const auto t0 = Clock::now();
+#pragma omp parallel for simd schedule(static)
+    for (core::Index i = 0; i < n; ++i) pa[i] *= s;
+    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  if (pa[n / 2] != 1.0f) std::abort();  // keeps the update observable
+  return 2.0 * double(n) * sizeof(float) / best * 1e-9;
+}
+
 namespace {
 
 /// The aircraft frame's acceleration in the benchmark (lattice units): its uniform force −ρ∞ a is
@@ -123,10 +143,12 @@ BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, 
 }  // namespace
 
 std::vector<BenchRow> run_bench(const BenchOptions& o) {
-  std::map<int, double> bandwidth;
+  std::map<int, double> bandwidth, update;
   for (int t : o.threads) {
     bandwidth[t] = measure_copy_bandwidth_gb_s(t);
-    core::log_info("bench: copy bandwidth with {} thread(s): {:.1f} GB/s", t, bandwidth[t]);
+    update[t] = measure_update_bandwidth_gb_s(t);
+    core::log_info("bench: copy bandwidth with {} thread(s): {:.1f} GB/s, in-place update {:.1f} GB/s", t,
+                   bandwidth[t], update[t]);
   }
   std::vector<BenchRow> rows;
   for (const auto& lattice : o.lattices)
@@ -158,13 +180,18 @@ std::vector<BenchRow> run_bench(const BenchOptions& o) {
   // The shared machine's bandwidth drifts (46–85 GB/s on 2 threads seen on one day): measure it again
   // after the LBM runs and keep the higher figure, so the fraction of the limit is never flattered.
   for (int t : o.threads) {
-    const double again = measure_copy_bandwidth_gb_s(t);
-    core::log_info("bench: copy bandwidth with {} thread(s) after the runs: {:.1f} GB/s", t, again);
+    const double again = measure_copy_bandwidth_gb_s(t), update_again = measure_update_bandwidth_gb_s(t);
+    core::log_info(
+        "bench: copy bandwidth with {} thread(s) after the runs: {:.1f} GB/s, in-place update {:.1f} GB/s", t,
+        again, update_again);
     bandwidth[t] = std::max(bandwidth[t], again);
+    update[t] = std::max(update[t], update_again);
   }
   for (auto& r : rows) {
     r.bandwidth_gb_s = bandwidth[r.threads];
     r.fraction_of_limit = r.mlups * 1e6 / (r.bandwidth_gb_s * 1e9 / r.bytes_per_cell);
+    r.update_bandwidth_gb_s = update[r.threads];
+    r.fraction_of_update_limit = r.mlups * 1e6 / (r.update_bandwidth_gb_s * 1e9 / r.bytes_per_cell);
   }
   return rows;
 }
@@ -183,6 +210,8 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool json) {
                            {"bytes_per_cell", r.bytes_per_cell},
                            {"bandwidth_gb_s", r.bandwidth_gb_s},
                            {"fraction_of_limit", r.fraction_of_limit},
+                           {"update_bandwidth_gb_s", r.update_bandwidth_gb_s},
+                           {"fraction_of_update_limit", r.fraction_of_update_limit},
                            {"steps", r.steps},
                            {"special_fraction", r.special_fraction},
                            {"fluid_fraction", r.fluid_fraction},
@@ -195,11 +224,14 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool json) {
   }
   std::string s =
       "lattice   setup           cells       threads  MLUPS    B/cell  copy GB/s  limit MLUPS  fraction  "
-      "special\n";
+      "update GB/s  fraction (update)  special\n";
   for (const auto& r : rows)
-    s += core::fmt("{:<9} {:<15} {:<11} {:<8} {:<8.1f} {:<7.0f} {:<10.1f} {:<12.1f} {:<9.2f} {:.3f}\n",
-                   r.lattice, r.setup, r.cells, r.threads, r.mlups, r.bytes_per_cell, r.bandwidth_gb_s,
-                   r.bandwidth_gb_s * 1e3 / r.bytes_per_cell, r.fraction_of_limit, r.special_fraction);
+    s += core::fmt(
+        "{:<9} {:<15} {:<11} {:<8} {:<8.1f} {:<7.0f} {:<10.1f} {:<12.1f} {:<9.2f} {:<12.1f} {:<18.2f} "
+        "{:.3f}\n",
+        r.lattice, r.setup, r.cells, r.threads, r.mlups, r.bytes_per_cell, r.bandwidth_gb_s,
+        r.bandwidth_gb_s * 1e3 / r.bytes_per_cell, r.fraction_of_limit, r.update_bandwidth_gb_s,
+        r.fraction_of_update_limit, r.special_fraction);
   // the frame's cost: mean over the pairs of (frame time / forced periodic time) − 1 per step; the
   // same against the forced periodic step scaled to the frame's non-solid cells (the bulk work the
   // frame does, its ground's solid rows skipped: issue 3's measure); and the boundary parts' own time

@@ -25,6 +25,10 @@ struct BenchRow {
   double bytes_per_cell;
   double bandwidth_gb_s;     // STREAM-like copy with the same thread count
   double fraction_of_limit;  // mlups / (bandwidth / bytes_per_cell)
+  // in-place update a[i] = s·a[i] with the same thread count, and the fraction against it: the
+  // like-for-like reference of an in-place (esoteric-pull) step, stricter than the copy's
+  double update_bandwidth_gb_s = 0;
+  double fraction_of_update_limit = 0;
   long steps;
   double special_fraction;    // share of cells on the general (non-vectorized) path
   double fluid_fraction = 1;  // share of cells that are not solid (the aircraft frame's ground is)
@@ -37,6 +41,11 @@ struct BenchRow {
 /// STREAM "copy" b[i] = a[i] on `threads` threads over 2 × 256 MiB; bytes counted as STREAM does
 /// (read + write, 8 B per float element). Best of 10 (first touch done before timing).
 double measure_copy_bandwidth_gb_s(int threads);
+/// In-place update a[i] = s·a[i] on `threads` threads over 512 MiB, 8 B per element (read + write).
+/// A copy's stores first read the line they write (write-allocate), so it moves 12 B per element
+/// for the 8 it is credited with; a cell update of esoteric pull reads every line it writes and pays
+/// no such read, as this loop does. Best of 10.
+double measure_update_bandwidth_gb_s(int threads);
 
 std::vector<BenchRow> run_bench(const BenchOptions& options);
 /// Human-readable table or JSON (one object with "rows"), as options.json says.
