@@ -11,10 +11,10 @@ struct Grid {
   int nx = 1, ny = 1, nz = 1;
   Index n_cells = 0;
   /// Distance in floats between two populations' slots: n_cells rounded up to 1024 (4 KiB) plus 16
-  /// (one cache line). Slots a multiple of 4 KiB apart put the 19 streams of a cell into one set of
-  /// the 8-way L1 and L2 caches, which cannot hold them: 128³ ran at 0.55–0.6× the speed it has with
-  /// the pad (docs/BENCHMARKS.md, "The flag word, the slot pad, whole vectors"). With an odd number
-  /// of lines mod 4 KiB every slot starts in a set of its own, and on a cache line.
+  /// (one cache line). Slots a multiple of 4 KiB apart put the Q streams of a cell into one set of
+  /// the 8-way L1 and L2 caches, which cannot hold them: 128³ D3Q19 ran at 0.55–0.6× the speed it has
+  /// with the pad (docs/BENCHMARKS.md, "The flag word, the slot pad, whole vectors"). With an odd
+  /// number of lines mod 4 KiB every slot starts in a set of its own, and on a cache line.
   Index slot = 0;
   Index ox = 0, oy = 0, oz = 0;  // neighbour offsets per unit step in x, y, z
 
