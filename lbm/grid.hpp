@@ -18,15 +18,11 @@ struct Grid {
   Index slot = 0;
   Index ox = 0, oy = 0, oz = 0;  // neighbour offsets per unit step in x, y, z
 
-  static constexpr Index slot_stride(Index cells) { return (cells + 1023) / 1024 * 1024 + 16; }
-  /// Floats of one population array of Q slots.
-  static constexpr Index population_floats(int q, Index cells) { return Index(q) * slot_stride(cells); }
-
   static Grid make(core::Extent3 e) {
     Grid g;
     g.nx = e.nx, g.ny = e.ny, g.nz = e.nz;
     g.n_cells = e.cells();
-    g.slot = slot_stride(g.n_cells);
+    g.slot = (g.n_cells + 1023) / 1024 * 1024 + 16;
     g.ox = e.nx > 1 ? 1 : 0;
     g.oy = e.ny > 1 ? Index(e.nx) : 0;
     g.oz = e.nz > 1 ? Index(e.nx) * e.ny : 0;

@@ -36,7 +36,7 @@ template <class L, class B>
 Solver<L, B>::Solver(const SolverConfig& config)
     : cfg_(config),
       grid_(Grid::make(config.extent)),
-      f_(Grid::population_floats(L::Q, config.extent.cells())),
+      f_(Index(L::Q) * grid_.slot),
       flags_(config.extent.cells()),
       flags_host_(std::size_t(config.extent.cells()), kFluid) {
   validate(cfg_);

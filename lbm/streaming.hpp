@@ -2,11 +2,12 @@
 /// lbm/streaming.hpp — in-place "esoteric pull" streaming (Lehmann, Computation 10(6) 92, 2022;
 /// after Geier & Schönherr's esoteric twist, Computation 5(2) 19, 2017).
 ///
-/// One array of Q slots of N floats each (N = Grid::slot: the cell count and a pad), no second copy. For each opposite pair (i, i+1), i odd, a cell n touches
-/// exactly two slots at itself and two at its neighbour n + c_i, reading and writing the same slots in
-/// one step; the role of the slots alternates with the parity of the step. So every slot is read and
-/// written by exactly one cell per step: cells can be processed in any order and in separate
-/// launches (the bulk and the special-cell kernels), with no race.
+/// One array of Q slots of N floats each (N = Grid::slot: the cell count and a pad), no second
+/// copy. For each opposite pair (i, i+1), i odd, a cell n touches exactly two slots at itself and two
+/// at its neighbour n + c_i, reading and writing the same slots in one step; the role of the slots
+/// alternates with the parity of the step. So every slot is read and written by exactly one cell per
+/// step: cells can be processed in any order and in separate launches (the bulk and the special-cell
+/// kernels), with no race.
 ///
 ///   odd step:  load  fs[i] ← (n, i),      fs[i+1] ← (n+c_i, i+1)
 ///              store fs[i] → (n+c_i, i+1), fs[i+1] → (n, i)

@@ -17,6 +17,20 @@ namespace gyro::scenarios {
 
 using Clock = std::chrono::steady_clock;
 
+namespace {
+/// The shortest wall time of body(r) over r = 0 … 9.
+template <class F>
+double best_of_ten(F body) {
+  double best = 1e30;
+  for (int r = 0; r < 10; ++r) {
+    const auto t0 = Clock::now();
+    body(r);
+    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  return best;
+}
+}  // namespace
+
 double measure_copy_bandwidth_gb_s(int threads) {
   omp_set_num_threads(threads);
   const core::Index n = core::Index(64) << 20;  // 64 Mi floats = 256 MiB per array
@@ -25,13 +39,10 @@ double measure_copy_bandwidth_gb_s(int threads) {
   float* pb = b.data();
 #pragma omp parallel for schedule(static)
   for (core::Index i = 0; i < n; ++i) pa[i] = 1.0f, pb[i] = 0.0f;
-  double best = 1e30;
-  for (int r = 0; r < 10; ++r) {
-    const auto t0 = Clock::now();
+  const double best = best_of_ten([&](int) {
 #pragma omp parallel for simd schedule(static)
     for (core::Index i = 0; i < n; ++i) pb[i] = pa[i];
-    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
-  }
+  });
   if (pb[n / 2] != 1.0f) std::abort();  // keeps the copy observable
   return 2.0 * double(n) * sizeof(float) / best * 1e-9;
 }
@@ -43,15 +54,12 @@ double measure_update_bandwidth_gb_s(int threads) {
   float* pa = a.data();
 #pragma omp parallel for schedule(static)
   for (core::Index i = 0; i < n; ++i) pa[i] = 1.0f;
-  double best = 1e30;
   // alternately ×2 and ×0.5: exact in binary, so the values stay 1 and 2
-  for (int r = 0; r < 10; ++r) {
+  const double best = best_of_ten([&](int r) {
     const float s = r % 2 ? 0.5f : 2.0f;
-    const auto t0 = Clock::now();
 #pragma omp parallel for simd schedule(static)
     for (core::Index i = 0; i < n; ++i) pa[i] *= s;
-    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
-  }
+  });
   if (pa[n / 2] != 1.0f) std::abort();  // keeps the update observable
   return 2.0 * double(n) * sizeof(float) / best * 1e-9;
 }
