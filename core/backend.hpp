@@ -91,28 +91,45 @@ struct RowPlan {
 inline constexpr int kHostVectorCells = 8;
 
 namespace detail {
+/// Runs the row-end functor's before_last_block(j, k) where `on` (the row's last stretch), nothing
+/// elsewhere; one type for every stretch, so that a stretch's loop is compiled once.
+template <class E>
+struct LastBlockHook {
+  const E* ends;
+  int j, k;
+  bool on;
+  GYRO_INLINE void operator()() const {
+    if (on) ends->before_last_block(j, k);
+  }
+};
+
 /// Host: cells [lo, hi) of row (j, k) in whole vectors of kHostVectorCells cells: the whole blocks
-/// as one loop, then, if cells are left, one last block that ends at hi (or starts at a0 where the
-/// stretch is shorter than a block), run as one vector by `f.masked(i, j, k, on)` with only the cells
-/// not yet done switched on. A cell switched off must leave memory as it found it (an esoteric-pull
-/// cell stores back what it loaded), and f must be right on every cell of [a0, a1), the box's i
-/// range: the last block reaches back into it. Without it the loop's remainder, up to 7 cells of
-/// every row (and all of a sponge's 3-cell stretches), ran GCC's scalar copy of the loop at about a
-/// vector's cost per cell (docs/BENCHMARKS.md, "The flag word, the slot pad, whole vectors"). A box
-/// narrower than a block takes the plain loop.
-template <class F>
-GYRO_INLINE void row_in_blocks(const F& f, int lo, int hi, int a0, int a1, int j, int k) {
+/// before the last one as one loop, then `before_last()`, then the last block, which ends at hi (or
+/// starts at a0 where the stretch is shorter than a block), run as one vector by `f.masked(i, j, k,
+/// on)` with only the cells not yet done switched on (all W of them where the stretch is a whole
+/// number of blocks). A cell switched off must leave memory as it found it (an esoteric-pull cell
+/// stores back what it loaded), and f must be right on every cell of [a0, a1), the box's i range:
+/// the last block reaches back into it. Without the masked block the loop's remainder, up to 7
+/// cells of every row (and all of a sponge's 3-cell stretches), ran GCC's scalar copy of the loop at
+/// about a vector's cost per cell (docs/BENCHMARKS.md, "The flag word, the slot pad, whole vectors").
+/// A box narrower than a block takes the plain loop, after before_last(). An empty stretch only
+/// calls before_last().
+template <class F, class H>
+GYRO_INLINE void row_in_blocks(const F& f, int lo, int hi, int a0, int a1, int j, int k,
+                               const H& before_last) {
   constexpr int W = kHostVectorCells;
-  if (a1 - a0 < W) {
+  if (a1 - a0 < W || hi <= lo) {
+    before_last();
 #pragma omp simd
     for (int i = lo; i < hi; ++i) f(i, j, k);
     return;
   }
-  // the whole blocks as one loop (its count a multiple of W: GCC's remainder code never runs)
-  const int v = lo + (hi - lo) / W * W;
+  // the last block's first cell not yet done: 1 to W cells are left for it
+  const int v = lo + (hi - lo - 1) / W * W;
+  // its count a multiple of W: GCC's remainder code never runs
 #pragma omp simd
   for (int i = lo; i < v; ++i) f(i, j, k);
-  if (v == hi) return;
+  before_last();
   const int base = hi - W < a0 ? a0 : hi - W;
   // `&`, not `&&`: the short circuit is control flow, which keeps GCC from vectorizing the loop
 #pragma omp simd
@@ -126,7 +143,10 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
   if constexpr (B::on_device) {
 #pragma omp target teams distribute parallel for collapse(2)
     for (int k = k0; k < k1; ++k)
-      for (int j = j0; j < j1; ++j) (void)ends.begin(j, k);
+      for (int j = j0; j < j1; ++j) {
+        (void)ends.begin(j, k);
+        ends.before_last_block(j, k);
+      }
     for_each_cell(B{}, b, full);
 #pragma omp target teams distribute parallel for collapse(2)
     for (int k = k0; k < k1; ++k)
@@ -144,16 +164,23 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
       for (int k = k0; k < k1; ++k)
         for (int j = j0; j < j1; ++j) {
           const RowPlan r = el.begin(j, k);
-          if (!r.skip) {
-            int lo = i0, hi = i1;
-            if constexpr (Split) {
-              lo = r.lo < i0 ? i0 : (r.lo > i1 ? i1 : r.lo);
-              hi = r.hi < lo ? lo : (r.hi > i1 ? i1 : r.hi);
-              // the two stretches off [lo, hi), with one copy of the full functor's loop
+          if (r.skip) {
+            el.before_last_block(j, k);
+          } else if constexpr (Split) {
+            const int lo = r.lo < i0 ? i0 : (r.lo > i1 ? i1 : r.lo);
+            const int hi = r.hi < lo ? lo : (r.hi > i1 ? i1 : r.hi);
+            // the stretches in the row's order, [i0, lo) full, [lo, hi) lean, [hi, i1) full, so that
+            // the row's accesses ascend (the hardware prefetcher streams them; docs/BENCHMARKS.md),
+            // the hook before the last non-empty one's last block, and one copy of the full loop
+            const bool c_last = hi < i1, b_last = !c_last && lo < hi;
 #pragma GCC unroll 1
-              for (int s = 0; s < 2; ++s) row_in_blocks(gl, s ? hi : i0, s ? i1 : lo, i0, i1, j, k);
+            for (int s = 0; s < 2; ++s) {
+              if (s == 1) row_in_blocks(fl, lo, hi, i0, i1, j, k, LastBlockHook<E>{&el, j, k, b_last});
+              const bool last = s == 1 ? c_last : !c_last && !b_last;
+              row_in_blocks(gl, s ? hi : i0, s ? i1 : lo, i0, i1, j, k, LastBlockHook<E>{&el, j, k, last});
             }
-            row_in_blocks(fl, lo, hi, i0, i1, j, k);
+          } else {
+            row_in_blocks(fl, i0, i1, i0, i1, j, k, LastBlockHook<E>{&el, j, k, true});
           }
           el(j, k);
         }
@@ -163,15 +190,19 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
 }  // namespace detail
 
 /// For every row (j, k) of the box, even where its i range is empty: ends.begin(j, k), then the row's
-/// cells, then ends(j, k). The cells: none if begin's plan says skip (it has done the row); else
-/// `lean` on the plan's [lo, hi) and `full` on the rest of the row, as for_each_cell does. The plan
-/// is an optimisation only: `full` must be right on every cell of the box (a device runs it on all
-/// of them, and must leave a skipped row as begin wrote it), and `lean` on the cells of [lo, hi). On
-/// the host in one pass, while the row's data are in cache (the ends of a row that wraps cannot join
-/// its vectorized loop, and a pass of their own would miss the cache on every one of their strided
-/// accesses), in whole vectors: both functors also take `masked(i, j, k, on)`, which is the call
-/// itself where on and must leave memory untouched where not, on any cell of the box (see
-/// row_in_blocks); on a device as three kernels in that order.
+/// cells with ends.before_last_block(j, k) before the last block of them, then ends(j, k). The
+/// cells: none if begin's plan says skip (it has done the row); else `lean` on the plan's [lo, hi)
+/// and `full` on the rest of the row, as for_each_cell does. The plan is an optimisation only:
+/// `full` must be right on every cell of the box (a device runs it on all of them, and must leave a
+/// skipped row as begin wrote it), and `lean` on the cells of [lo, hi). On the host in one pass,
+/// while the row's data are in cache (the ends of a row that wraps cannot join its vectorized loop,
+/// and a pass of their own would miss the cache on every one of their strided accesses), in
+/// ascending i and in whole vectors: both functors also take `masked(i, j, k, on)`, which is the
+/// call itself where on and must leave memory untouched where not, on any cell of the box (see
+/// row_in_blocks). before_last_block runs when the row's last cell (i1 − 1) is not yet done, and on
+/// the host when every cell below i1 − W is (W = kHostVectorCells): what a row-end functor reads of
+/// the cells at the row's far end before they change, it reads there, and the row's accesses stay
+/// in ascending order. On a device as three kernels: begin and before_last_block, the cells, ends.
 template <class B, class F, class G, class E>
 void for_each_cell_with_row_ends(B, Box3 b, F lean, G full, E ends) {
   detail::row_ends_pass<true>(B{}, b, lean, full, ends);

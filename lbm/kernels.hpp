@@ -301,7 +301,7 @@ inline void open_cell_state(const OpenFaces& open, const Grid& g, int i, int j, 
 }
 
 /// The two x ends of each row (its first and last cell, whose x neighbours wrap), run right after
-/// the row's bulk loop while the row is in cache (core::for_each_cell_then_row_ends): plain fluid as
+/// the row's bulk loop while the row is in cache (core::for_each_cell_with_row_ends): plain fluid as
 /// the bulk does it, with the x wrap resolved per row; open cells write their face's equilibrium.
 /// Forced fluid end cells are left to the forced-list pass.
 template <class L, class Op, bool Les, bool Odd, bool Force, bool Sponged = false>
@@ -314,10 +314,9 @@ struct RowEndStep {
   // gives them to the bulk variant without the sponge. Null when the bulk has one variant only
   const int* lean_span = nullptr;
 
-  /// Before the row's bulk loop, while the cell one in from each x end still holds its pre-step
-  /// populations (no other cell touches them in esoteric pull): the state the x faces' open cells
-  /// read, as FacePrepass finds it, for the rows off the faces' edges (those stay with FacePrepass:
-  /// their inner cell lies in another row). Solid face cells get none, as in FacePrepass.
+  /// Before the row's bulk loop, while the cell one in from the x− end still holds its pre-step
+  /// populations (no other cell touches them in esoteric pull): the state the x− face's open cells
+  /// read (x_face_state); the x+ face's comes in before_last_block.
   /// A row of an open y or z face instead has its cells (all open or solid between the x ends,
   /// commit_geometry makes them so) written here by open_row; true then, and the row's bulk loop is
   /// skipped. So is a row solid between its x ends (the ground's layers): the bulk would store back
@@ -334,7 +333,7 @@ struct RowEndStep {
       }
       return {true, 0, 0};
     }
-    x_face_state(j, k);
+    x_face_state(0, j, k);
     if (types == 1u << kSolid) return {true, 0, 0};
     if (lean_span) return {false, lean_span[2 * row], lean_span[2 * row + 1]};
     return {false, 1, bulk.g.nx - 1};
@@ -398,19 +397,24 @@ struct RowEndStep {
     }
   }
 
-  void x_face_state(int j, int k) const {
+  /// The x+ face's state (x_face_state), when the row's last cells have not been updated yet but
+  /// the others have: read before the row's loop, its cell at the far end made the row's accesses
+  /// jump ahead and back, and the hardware prefetcher stopped streaming the row (the far-field frame
+  /// at 128³ took 1.26 times the forced periodic step instead of 1.11; docs/BENCHMARKS.md).
+  void before_last_block(int j, int k) const { x_face_state(1, j, k); }
+
+  /// The state the open cells of x face `face` (x− 0, x+ 1) read, as FacePrepass finds it, from the
+  /// cell one in from the face, for the rows off the faces' edges (those stay with FacePrepass: their
+  /// inner cell lies in another row). Solid face cells get none, as in FacePrepass.
+  void x_face_state(int face, int j, int k) const {
     const Grid& g = bulk.g;
-    if (x_state == 0 || j < 1 || j > g.ny - 2 || k < 1 || k > g.nz - 2) return;
-    for (int face = 0; face < 2; ++face) {
-      if (!(x_state & (1 << face))) continue;
-      const int i = face ? g.nx - 1 : 0;
-      if (flag_type(bulk.flags[g.linear(i, j, k)]) == kSolid) continue;
-      float fs[L::Q], rho, ux, uy, uz;
-      bulk.load_inner(face ? g.nx - 2 : 1, j, k, fs);
-      macroscopic<L>(fs, bulk.p.force, rho, ux, uy, uz);
-      float* st = open.state + 4 * (open.offset[face] + j + Index(g.ny) * k);
-      st[0] = rho, st[1] = ux, st[2] = uy, st[3] = uz;
-    }
+    if (!(x_state & (1 << face)) || j < 1 || j > g.ny - 2 || k < 1 || k > g.nz - 2) return;
+    if (flag_type(bulk.flags[g.linear(face ? g.nx - 1 : 0, j, k)]) == kSolid) return;
+    float fs[L::Q], rho, ux, uy, uz;
+    bulk.load_inner(face ? g.nx - 2 : 1, j, k, fs);
+    macroscopic<L>(fs, bulk.p.force, rho, ux, uy, uz);
+    float* st = open.state + 4 * (open.offset[face] + j + Index(g.ny) * k);
+    st[0] = rho, st[1] = ux, st[2] = uy, st[3] = uz;
   }
 
   void operator()(int j, int k) const {

@@ -33,14 +33,26 @@ struct MarkCells {
     hits[e.linear(i, j, k)] += on ? by : 1000;
   }
 };
-// row (j, k): skipped where j + k is a multiple of 3, else lean on [lo, hi) below, and each row's
-// end hook counts 100 on its cell i = 0 (outside the box)
+// row (j, k) of a box [1, nx − 1) in x: skipped where j + k is a multiple of 3, else lean on [lo, hi)
+// below; each row's end hook counts 100 on its cell i = 0 (outside the box), and its
+// before_last_block hook counts on cell nx − 1 (outside the box too) what it finds done in the row:
+// 1 if the last cell of the box is not, 2 more if the cell W below it is (each thread does whole rows,
+// so the row's cells are not written while it reads them)
 struct PlanRows {
   int* hits;
   Extent3 e;
   static int lo(int j, int k) { return 1 + 5 * j + k; }
   static int hi(int j, int k) { return 39 - 3 * k - j; }
   RowPlan begin(int j, int k) const { return {(j + k) % 3 == 0, lo(j, k), hi(j, k)}; }
+  void before_last_block(int j, int k) const {
+    int last, below;
+#pragma omp atomic read
+    last = hits[e.linear(e.nx - 2, j, k)];
+#pragma omp atomic read
+    below = hits[e.linear(e.nx - 2 - kHostVectorCells, j, k)];
+#pragma omp atomic
+    hits[e.linear(e.nx - 1, j, k)] += (last % 1000 == 0 ? 1 : 0) + (below % 1000 != 0 ? 2 : 0);
+  }
   void operator()(int j, int k) const {
 #pragma omp atomic
     hits[e.linear(0, j, k)] += 100;
@@ -86,8 +98,9 @@ TYPED_TEST(BackendTest, ForEachCellVisitsEachCellOfTheBoxOnce) {
 
 // The row plan: every cell of a row that is not skipped is done once, by the lean functor on the
 // plan's range and by the full one elsewhere on the host, by the full one everywhere on a device
-// (the plan only saves work). A skipped row's cells get nothing on the host; the row hook runs once
-// on every row.
+// (the plan only saves work). A skipped row's cells get nothing on the host; the row hooks run once
+// on every row, before_last_block when the row's last cell is not done yet, and on the host (for a
+// row that is not skipped) when every cell more than a block below it is.
 TYPED_TEST(BackendTest, RowPlanSplitsEachRowBetweenTheLeanAndTheFullFunctor) {
   const Extent3 e{40, 5, 3};
   Buffer<int, TypeParam> hits(e.cells());
@@ -121,7 +134,9 @@ TYPED_TEST(BackendTest, RowPlanSplitsEachRowBetweenTheLeanAndTheFullFunctor) {
           last = i, ++lean;
         }
       }
-      EXPECT_EQ(host[std::size_t(e.linear(39, j, k))], 0);  // outside the box
+      const bool below_done = !TypeParam::on_device && !skip;
+      EXPECT_EQ(host[std::size_t(e.linear(39, j, k))], 1 + (below_done ? 2 : 0))
+          << "before_last_block, row " << j << " " << k;
       if (skip || lean == 0) continue;
       ++lean_rows;
       EXPECT_FALSE(TypeParam::on_device);
@@ -143,19 +158,42 @@ struct Lanes {
   void operator()(int i, int, int) const { ++plain[i]; }
   void masked(int i, int, int, bool lane_on) const { ++(lane_on ? on : off)[i]; }
 };
+// The hook of a stretch: counts its calls and what was done when it ran (cells by the plain call or
+// a lane switched on).
+struct SeeDone {
+  const int* plain;
+  const int* on;
+  int* calls;
+  int* done_below;  // the cells of [lo, hi − W) done
+  int* last_done;   // 1 if cell hi − 1 was done
+  int lo, hi;
+  void operator()() const {
+    ++*calls;
+    for (int i = lo; i < hi - kHostVectorCells; ++i) *done_below += plain[i] + on[i];
+    if (hi > lo) *last_done = plain[hi - 1] + on[hi - 1];
+  }
+};
 }  // namespace
 
 // The host's row blocks (detail::row_in_blocks) for every stretch [lo, hi) of rows [a0, a1) of 1 to
 // 20 cells: each cell of the stretch done once and no lane outside the row; where the row holds a
-// block, the whole blocks by the plain call and the rest by one masked block of exactly W lanes (so
-// that the compiler can run it as one vector).
+// block, the cells by the plain call but those of the last block, which one masked block of exactly
+// W lanes does (so that the compiler can run it as one vector); the hook once, when the stretch's
+// last cell is not done and every cell more than a block below it is.
 TEST(RowBlocks, EachCellOfTheStretchOnceAndNoLaneOutsideTheRow) {
   constexpr int W = kHostVectorCells, a0 = 3, n = 30;
   for (int a1 = a0 + 1; a1 <= a0 + 20; ++a1)
     for (int lo = a0; lo <= a1; ++lo)
       for (int hi = lo; hi <= a1; ++hi) {
         std::vector<int> plain(n, 0), on(n, 0), off(n, 0);
-        detail::row_in_blocks(Lanes{plain.data(), on.data(), off.data()}, lo, hi, a0, a1, 0, 0);
+        int calls = 0, done_below = 0, last_done = 0;
+        const SeeDone hook{plain.data(), on.data(), &calls, &done_below, &last_done, lo, hi};
+        detail::row_in_blocks(Lanes{plain.data(), on.data(), off.data()}, lo, hi, a0, a1, 0, 0, hook);
+        EXPECT_EQ(calls, 1);
+        EXPECT_EQ(last_done, 0) << "[" << lo << ", " << hi << ")";
+        if (a1 - a0 >= W) {
+          EXPECT_EQ(done_below, hi - W > lo ? hi - W - lo : 0) << "[" << lo << ", " << hi << ")";
+        }
         int lanes = 0, plain_calls = 0;
         for (int i = 0; i < n; ++i) {
           const bool in = i >= lo && i < hi, in_row = i >= a0 && i < a1;
@@ -165,10 +203,10 @@ TEST(RowBlocks, EachCellOfTheStretchOnceAndNoLaneOutsideTheRow) {
           }
           lanes += on[i] + off[i], plain_calls += plain[i];
         }
-        if (a1 - a0 >= W) {
-          const int rest = (hi - lo) % W;
+        if (a1 - a0 >= W && hi > lo) {
+          const int rest = (hi - lo - 1) % W + 1;  // 1 to W cells for the last block
           EXPECT_EQ(plain_calls, hi - lo - rest) << "[" << lo << ", " << hi << ")";
-          EXPECT_EQ(lanes, rest > 0 ? W : 0) << "[" << lo << ", " << hi << ")";
+          EXPECT_EQ(lanes, W) << "[" << lo << ", " << hi << ")";
         }
       }
 }
