@@ -12,6 +12,7 @@
 #include <sys/mman.h>
 
 #include <array>
+#include <concepts>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -91,6 +92,32 @@ struct RowPlan {
 inline constexpr int kHostVectorCells = 8;
 
 namespace detail {
+/// A row-end functor that can finish several rows at once: ends.rows(j, k, n) does what ends(j', k)
+/// does for j' = j … j + n − 1, n ≤ kHostVectorCells, for rows where ends.batched(j', k) is true
+/// (the others get ends(j', k) right after their cells, while they are in cache).
+template <class E>
+concept HasRowBatch = requires(const E& e, int j, int k, int n) {
+  e.rows(j, k, n);
+  { e.batched(j, k) } -> std::convertible_to<bool>;
+};
+
+/// The host's pending run of consecutive finished rows of one plane, handed to ends.rows when it
+/// holds a vector's worth or the next row does not continue it.
+struct RowBatch {
+  int j = 0, k = 0, n = 0;
+  template <class E>
+  void add(const E& ends, int row_j, int row_k) {
+    if (n > 0 && (row_k != k || row_j != j + n)) flush(ends);
+    if (n == 0) j = row_j, k = row_k;
+    if (++n == kHostVectorCells) flush(ends);
+  }
+  template <class E>
+  void flush(const E& ends) {
+    if (n > 0) ends.rows(j, k, n);
+    n = 0;
+  }
+};
+
 /// Runs the row-end functor's before_last_block(j, k) where `on` (the row's last stretch), nothing
 /// elsewhere; one type for every stretch, so that a stretch's loop is compiled once.
 template <class E>
@@ -160,7 +187,9 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
       // rows dealt out 16 at a time: whole blocks of the box (the ground's solid layers, which store
       // nothing) are cheaper than fluid, and one contiguous share per thread left one thread idle for
       // a sixth of the step in the aircraft-frame benchmark
-#pragma omp for collapse(2) schedule(static, 16)
+      RowBatch batch;
+      // nowait: each thread's last batch is flushed after its share, the region's end is the barrier
+#pragma omp for collapse(2) schedule(static, 16) nowait
       for (int k = k0; k < k1; ++k)
         for (int j = j0; j < j1; ++j) {
           const RowPlan r = el.begin(j, k);
@@ -182,8 +211,17 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
           } else {
             row_in_blocks(fl, i0, i1, i0, i1, j, k, LastBlockHook<E>{&el, j, k, true});
           }
-          el(j, k);
+          if constexpr (HasRowBatch<E>) {
+            if (el.batched(j, k)) {
+              batch.add(el, j, k);
+            } else {
+              el(j, k);
+            }
+          } else {
+            el(j, k);
+          }
         }
+      if constexpr (HasRowBatch<E>) batch.flush(el);
     }
   }
 }
@@ -202,7 +240,12 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
 /// row_in_blocks). before_last_block runs when the row's last cell (i1 − 1) is not yet done, and on
 /// the host when every cell below i1 − W is (W = kHostVectorCells): what a row-end functor reads of
 /// the cells at the row's far end before they change, it reads there, and the row's accesses stay
-/// in ascending order. On a device as three kernels: begin and before_last_block, the cells, ends.
+/// in ascending order. An `ends` with rows(j, k, n) and batched(j, k) (detail::HasRowBatch) has its
+/// batched rows finished on the host up to kHostVectorCells at a time, consecutive rows of one
+/// plane, after all their cells and while they are still in L2: it can vectorize across them what it cannot
+/// along a row (the periodic x-end cells: one vector for 8 rows took the periodic step at 128³ from 1.0 to
+/// 0.86 of its time, docs/BENCHMARKS.md). On a device as three kernels: begin and before_last_block, the
+/// cells, ends.
 template <class B, class F, class G, class E>
 void for_each_cell_with_row_ends(B, Box3 b, F lean, G full, E ends) {
   detail::row_ends_pass<true>(B{}, b, lean, full, ends);

@@ -424,18 +424,63 @@ struct RowEndStep {
     end_cell(0, j, k, g.ox, wrap);
     end_cell(g.nx - 1, j, k, -wrap, -g.ox);
   }
-  void end_cell(int i, int j, int k, Index xp, Index xm) const {
+
+  /// The host's operator() for rows j … j + n − 1 of plane k (core::for_each_cell_with_row_ends):
+  /// each x end as one vector across the rows, then the open cells among them one by one. A scalar
+  /// fluid end cell cost about 15 vector cells' time (two a row were a quarter of the periodic step
+  /// at 128³; docs/BENCHMARKS.md). In the vector every end cell is loaded and collided, and those
+  /// that are not plain fluid (open, solid, forced) store back what they loaded, as in the bulk; the
+  /// open ones are written after it.
+  /// Whether row (j, k) has a plain fluid x-end cell (one the vector of rows() stores): the rows
+  /// without one, the far field's, are finished right after their cells instead (delayed into a
+  /// batch, their open cells' writes made the aircraft frame's step 2–12 % slower in `gyrosim bench`).
+  bool batched(int j, int k) const {
     const Grid& g = bulk.g;
-    const Flag fl = bulk.flags[g.linear(i, j, k)];
+    const Flag a = bulk.flags[g.linear(0, j, k)], b = bulk.flags[g.linear(g.nx - 1, j, k)];
+    return g.nx >= 2 && (plain_end(a) || plain_end(b));
+  }
+  static bool plain_end(Flag fl) { return (fl & Flag(~(kSponge | kNearSolid | kEdge))) == 0; }
+
+  void rows(int j, int k, int n) const {
+    const Grid& g = bulk.g;
+    if (g.nx < 2) return;
+    const Index wrap = Index(g.nx - 1) * g.ox;
+    // an end where no cell of the rows would be stored (a far-field face's open cells) is not run
+    bool fluid[2] = {false, false};
+    for (int r = 0; r < n; ++r)
+      for (int e = 0; e < 2; ++e) fluid[e] |= plain_end(bulk.flags[g.linear(e ? g.nx - 1 : 0, j + r, k)]);
+    if (fluid[0]) {
+#pragma omp simd
+      for (int r = 0; r < n; ++r) bulk.update(0, j + r, k, g.ox, wrap, kEdge);
+    }
+    if (fluid[1]) {
+#pragma omp simd
+      for (int r = 0; r < n; ++r) bulk.update(g.nx - 1, j + r, k, -wrap, -g.ox, kEdge);
+    }
+    for (int r = 0; r < n; ++r) {
+      open_end(0, j + r, k);
+      open_end(g.nx - 1, j + r, k);
+    }
+  }
+
+  void end_cell(int i, int j, int k, Index xp, Index xm) const {
+    const Flag fl = bulk.flags[bulk.g.linear(i, j, k)];
     if (flag_type(fl) == kOpen) {
-      float rho, ux, uy, uz, fs[L::Q];
-      open_cell_state(open, g, i, j, k, bulk.p.force, rho, ux, uy, uz);
-      equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
-      write_cell<L, Odd>(bulk.f, g, i, j, k, fs);
+      open_end(i, j, k);
       return;
     }
     if (flag_type(fl) == kSolid) return;
     bulk.update(i, j, k, xp, xm, kEdge);
+  }
+
+  /// An open end cell writes its face's equilibrium; any other cell is left alone.
+  void open_end(int i, int j, int k) const {
+    const Grid& g = bulk.g;
+    if (flag_type(bulk.flags[g.linear(i, j, k)]) != kOpen) return;
+    float rho, ux, uy, uz, fs[L::Q];
+    open_cell_state(open, g, i, j, k, bulk.p.force, rho, ux, uy, uz);
+    equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
+    write_cell<L, Odd>(bulk.f, g, i, j, k, fs);
   }
 };
 

@@ -150,6 +150,61 @@ TYPED_TEST(BackendTest, RowPlanSplitsEachRowBetweenTheLeanAndTheFullFunctor) {
 }
 
 namespace {
+// A row-end functor with rows(j, k, n), which the host calls in place of the per-row operator: each
+// row's end counts 100 on its cell i = 0 (outside the box) by either path, 10000 more if a cell of
+// the row's box was not done by then; rows() also counts 1 on cell nx − 1, and 1000 there if it was
+// handed more than a vector's worth of rows
+struct BatchRows {
+  int* hits;
+  Extent3 e;
+  RowPlan begin(int, int) const { return {false, 1, e.nx - 1}; }
+  void before_last_block(int, int) const {}
+  static bool batched(int j, int k) { return (j + k) % 4 != 1; }  // the others row by row
+  void end_of(int j, int k) const {
+    int missing = 0;
+    for (int i = 1; i < e.nx - 1; ++i) {
+      int h;
+#pragma omp atomic read
+      h = hits[e.linear(i, j, k)];
+      missing += h % 1000 == 1 ? 0 : 1;
+    }
+#pragma omp atomic
+    hits[e.linear(0, j, k)] += 100 + (missing > 0 ? 10000 : 0);
+  }
+  void operator()(int j, int k) const { end_of(j, k); }
+  void rows(int j, int k, int n) const {
+    for (int r = 0; r < n; ++r) {
+      end_of(j + r, k);
+#pragma omp atomic
+      hits[e.linear(e.nx - 1, j + r, k)] += 1 + (n > kHostVectorCells ? 1000 : 0);
+    }
+  }
+};
+}  // namespace
+
+// Rows finished in batches (a row-end functor with rows()): on the host every row's end runs once,
+// after all the row's cells, through rows() with at most a vector's worth of rows where batched()
+// says so and through the per-row operator elsewhere; on a device through the per-row operator.
+// 11 rows a plane and chunks of 16 rows a thread: batches break at planes, at the threads' shares
+// and at the rows not batched.
+TYPED_TEST(BackendTest, RowBatchesFinishEachRowOnceAfterItsCells) {
+  const Extent3 e{20, 11, 3};
+  Buffer<int, TypeParam> hits(e.cells());
+  std::vector<int> zero(std::size_t(e.cells()), 0), host(std::size_t(e.cells()));
+  hits.copy_from_host(zero.data(), e.cells());
+  const Box3 box{{1, 0, 0}, {19, 11, 3}};
+  for_each_cell_with_row_ends(TypeParam{}, box, MarkCells{hits.data(), e, 1}, BatchRows{hits.data(), e});
+  hits.copy_to_host(host.data(), e.cells());
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 11; ++j) {
+      EXPECT_EQ(host[std::size_t(e.linear(0, j, k))], 100)
+          << "row end once, after its cells: " << j << " " << k;
+      const bool by_rows = !TypeParam::on_device && BatchRows::batched(j, k);
+      EXPECT_EQ(host[std::size_t(e.linear(19, j, k))], by_rows ? 1 : 0) << "by rows(): " << j << " " << k;
+    }
+}
+
+namespace {
 // counts per cell of a row: calls of the plain operator, lanes switched on, lanes switched off
 struct Lanes {
   int* plain;
