@@ -214,12 +214,10 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
           if constexpr (HasRowBatch<E>) {
             if (el.batched(j, k)) {
               batch.add(el, j, k);
-            } else {
-              el(j, k);
+              continue;
             }
-          } else {
-            el(j, k);
           }
+          el(j, k);
         }
       if constexpr (HasRowBatch<E>) batch.flush(el);
     }
@@ -242,10 +240,10 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
 /// the cells at the row's far end before they change, it reads there, and the row's accesses stay
 /// in ascending order. An `ends` with rows(j, k, n) and batched(j, k) (detail::HasRowBatch) has its
 /// batched rows finished on the host up to kHostVectorCells at a time, consecutive rows of one
-/// plane, after all their cells and while they are still in L2: it can vectorize across them what it cannot
-/// along a row (the periodic x-end cells: one vector for 8 rows took the periodic step at 128³ from 1.0 to
-/// 0.86 of its time, docs/BENCHMARKS.md). On a device as three kernels: begin and before_last_block, the
-/// cells, ends.
+/// plane, after all their cells and while they are still in L2: it can vectorize across them what
+/// it cannot along a row (the periodic x-end cells: one vector for 8 rows took the periodic step at
+/// 128³ from 1.0 to 0.86 of its time, docs/BENCHMARKS.md). On a device as three kernels: begin and
+/// before_last_block, the cells, ends.
 template <class B, class F, class G, class E>
 void for_each_cell_with_row_ends(B, Box3 b, F lean, G full, E ends) {
   detail::row_ends_pass<true>(B{}, b, lean, full, ends);

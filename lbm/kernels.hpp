@@ -425,12 +425,6 @@ struct RowEndStep {
     end_cell(g.nx - 1, j, k, -wrap, -g.ox);
   }
 
-  /// The host's operator() for rows j … j + n − 1 of plane k (core::for_each_cell_with_row_ends):
-  /// each x end as one vector across the rows, then the open cells among them one by one. A scalar
-  /// fluid end cell cost about 15 vector cells' time (two a row were a quarter of the periodic step
-  /// at 128³; docs/BENCHMARKS.md). In the vector every end cell is loaded and collided, and those
-  /// that are not plain fluid (open, solid, forced) store back what they loaded, as in the bulk; the
-  /// open ones are written after it.
   /// Whether row (j, k) has a plain fluid x-end cell (one the vector of rows() stores): the rows
   /// without one, the far field's, are finished right after their cells instead (delayed into a
   /// batch, their open cells' writes made the aircraft frame's step 2–12 % slower in `gyrosim bench`).
@@ -441,9 +435,15 @@ struct RowEndStep {
   }
   static bool plain_end(Flag fl) { return (fl & Flag(~(kSponge | kNearSolid | kEdge))) == 0; }
 
+  /// The host's operator() for rows j … j + n − 1 of plane k (core::for_each_cell_with_row_ends):
+  /// each x end as one vector across the rows, then the open cells among them one by one. A scalar
+  /// fluid end cell cost about 15 vector cells' time (two a row were a quarter of the periodic step
+  /// at 128³; docs/BENCHMARKS.md). In the vector every end cell is loaded and collided, and those
+  /// that are not plain fluid (open, solid, forced) store back what they loaded, as in the bulk; the
+  /// open ones are written after it.
+  /// Only rows where batched() is true come here, so nx ≥ 2.
   void rows(int j, int k, int n) const {
     const Grid& g = bulk.g;
-    if (g.nx < 2) return;
     const Index wrap = Index(g.nx - 1) * g.ox;
     // an end where no cell of the rows would be stored (a far-field face's open cells) is not run
     bool fluid[2] = {false, false};
