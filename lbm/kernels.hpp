@@ -71,7 +71,7 @@ inline int min_of(int a, int b) { return a < b ? a : b; }
 /// Absorbing layer in front of the Outflow faces: it damps what leaves so that it does not reflect.
 /// With `sponge_inflow`, also in front of the Inflow faces, where it damps the checkerboard that the
 /// face's equilibrium populations (no non-equilibrium part) excite at τ near ½. Every sponge cell
-/// relaxes towards the same populations, feq(ρ∞, u∞), computed once per step; the rate, ramped
+/// relaxes towards feq(ρ∞, u∞), or towards feq(ρ∞, j/ρ∞) with its own momentum j (relax); the rate, ramped
 /// quadratically from `strength` at the face to 0, follows from the cell's distance to the nearest
 /// face that absorbs in this step (one that does not is pushed `skip` cells away). Both the bulk and
 /// the special-cell kernels take it from here.
@@ -80,7 +80,10 @@ struct Sponge {
   int thickness = 1;
   float strength = 0.0f;
   int skip[6] = {0, 0, 0, 0, 0, 0};
-  float feq[L::Q] = {};
+  float feq[L::Q] = {};  // feq(ρ∞, u∞), computed once per step
+  // relax towards feq(ρ∞, j/ρ∞) with j the cell's own momentum instead (sponge_keeps_momentum)
+  bool keep_momentum = false;
+  float rho_inf = 1.0f;
 
   /// Relaxation rate at cell (i, j, k), 0 beyond the layer (the six minima are written out: a local
   /// array of the distances keeps GCC 12 from vectorizing the bulk loop).
@@ -91,6 +94,40 @@ struct Sponge {
     d = min_of(d, k + skip[4]), d = min_of(d, g.nz - 1 - k + skip[5]);
     const float r = float(thickness - d) / float(thickness);
     return strength * r * r;
+  }
+
+  /// Relax the post-collision populations fs by sigma towards the layer's target: feq(ρ∞, u∞), or
+  /// with Keep feq(ρ∞, j/ρ∞), j = Σ c f the cell's own momentum, so that the populations' momentum
+  /// is unchanged and only the density and the non-equilibrium part are damped. Keep is a template
+  /// argument, not a branch: a branch on keep_momentum kept GCC 12 from vectorizing the row-end
+  /// loops (RowEndStep::rows), and a blend of the two targets computed per cell made the flights'
+  /// frame 3–4 % slower (2026-12-18). The per-cell target is computed population by population, as
+  /// in collide, without an array of it.
+  template <bool Keep>
+  GYRO_INLINE void relax(float sigma, float (&fs)[L::Q]) const {
+    if constexpr (!Keep) {
+      GYRO_UNROLL
+      for (int q = 0; q < L::Q; ++q) fs[q] += sigma * (feq[q] - fs[q]);
+    } else {
+      float drho, jx, jy, jz;
+      moments<L>(fs, drho, jx, jy, jz);
+      const float inv = 1.0f / rho_inf;
+      const float ux = jx * inv, uy = jy * inv, uz = jz * inv;
+      const float d = rho_inf - 1.0f, u2 = 1.5f * (ux * ux + uy * uy + uz * uz);
+      GYRO_UNROLL
+      for (int q = 0; q < L::Q; ++q) {
+        const float cu = cdot(L::cx(q), L::cy(q), L::cz(q), ux, uy, uz);
+        const float target = L::w(q) * (d + rho_inf * (3.0f * cu + 4.5f * cu * cu - u2));  // equilibrium<L>
+        fs[q] += sigma * (target - fs[q]);
+      }
+    }
+  }
+  /// The same with the choice made at run time (the scalar special-cell kernel).
+  GYRO_INLINE void relax(float sigma, float (&fs)[L::Q]) const {
+    if (keep_momentum)
+      relax<true>(sigma, fs);
+    else
+      relax<false>(sigma, fs);
   }
 };
 
@@ -215,11 +252,12 @@ GYRO_INLINE void load_cell(const float* f, Index N, Index n, Neighbours<L> nb, f
 /// for a case with no uniform force and no sponge; Force, with the uniform force (Guo terms); and
 /// Force with Sponged, the one the flights take on the cells near their far-field faces: cells whose
 /// only flag is the sponge bit are relaxed here after the collision, as SpecialStep relaxes them
-/// (same rate, same populations), branch-free, sigma = 0 outside the layer. Sponged runs only on the
+/// (same rate, same target), branch-free, sigma = 0 outside the layer; Keep picks the sponge's
+/// momentum-keeping target (Sponge::relax). Sponged runs only on the
 /// stretches of each row that hold sponge cells (RowEndStep::begin's plan): on every cell, with a
 /// zero rate off the layer, it made the forced step 1.21–1.25× the lean one instead of 1.08–1.11×
 /// (128³ D3Q19 TRT, 2 threads, 2026-12-17).
-template <class L, class Op, bool Les, bool Odd, bool Force, bool Sponged = false>
+template <class L, class Op, bool Les, bool Odd, bool Force, bool Sponged = false, bool Keep = false>
 struct BulkStep {
   float* f;
   const Flag* flags;
@@ -258,8 +296,7 @@ struct BulkStep {
       // arithmetic under -ftrapping-math, and the branch would keep the loop from vectorizing. Nor
       // float(bool): GCC 12 makes it a branch too; the bit as an integer 0 or 1 converts branch-free
       const float sigma = sponge.rate(g, i, j, k) * float(int(fl & kSponge) / int(kSponge));
-      GYRO_UNROLL
-      for (int q = 0; q < L::Q; ++q) fs[q] += sigma * (sponge.feq[q] - fs[q]);
+      sponge.template relax<Keep>(sigma, fs);
     }
     // near-solid cells too: their wall populations are in place (LinkPrepass). A skipped cell stores
     // back what it loaded: in esoteric pull its slots are its own, no other cell of the pass touches
@@ -304,9 +341,9 @@ inline void open_cell_state(const OpenFaces& open, const Grid& g, int i, int j, 
 /// the row's bulk loop while the row is in cache (core::for_each_cell_with_row_ends): plain fluid as
 /// the bulk does it, with the x wrap resolved per row; open cells write their face's equilibrium.
 /// Forced fluid end cells are left to the forced-list pass.
-template <class L, class Op, bool Les, bool Odd, bool Force, bool Sponged = false>
+template <class L, class Op, bool Les, bool Odd, bool Force, bool Sponged = false, bool Keep = false>
 struct RowEndStep {
-  BulkStep<L, Op, Les, Odd, Force, Sponged> bulk;  // the full variant: the row's end cells, its sponge
+  BulkStep<L, Op, Les, Odd, Force, Sponged, Keep> bulk;  // the full variant: the row's end cells, its sponge
   OpenFaces open;
   const std::uint8_t* row_types;  // per row (j + ny k): bit t set if a cell between its x ends has type t
   int x_state = 0;  // bit f (x− 0, x+ 1): the face state of x face f is found here, not by FacePrepass
@@ -536,9 +573,7 @@ struct SpecialStep {
     collide<L, Op, Les>(fs, p, fx, fy, fz);
 
     if (fl & kSponge) {
-      const float sigma = sponge.rate(g, i, j, k);
-      GYRO_UNROLL
-      for (int q = 0; q < L::Q; ++q) fs[q] += sigma * (sponge.feq[q] - fs[q]);
+      sponge.relax(sponge.rate(g, i, j, k), fs);
     }
     write_cell<L, Odd>(f, g, i, j, k, fs);
   }

@@ -31,7 +31,11 @@ struct SolverConfig {
   int sponge_cells = 0;          // sponge layer thickness in front of Outflow faces (0 = none)
   double sponge_strength = 0.1;  // relaxation rate towards the far field at the face
   bool sponge_inflow = false;    // the sponge also in front of Inflow faces (FarField ones included)
-  int watchdog_every = 100;      // steps between health checks (0 = never)
+  // the sponge relaxes towards feq(ρ∞, j/ρ∞), j the cell's momentum, instead of feq(ρ∞, u∞): it damps
+  // the density and the non-equilibrium part but takes no momentum out, for faces that a jet or a
+  // wake crosses (hover), where the flow at the face is not u∞
+  bool sponge_keeps_momentum = false;
+  int watchdog_every = 100;  // steps between health checks (0 = never)
   double watchdog_rho_min = 0.7, watchdog_rho_max = 1.3;
 };
 

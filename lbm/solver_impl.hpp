@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 #include "core/error.hpp"
 #include "core/format.hpp"
@@ -24,12 +25,18 @@ using core::ConfigError;
 using core::fmt;
 
 namespace detail {
-/// fn.template operator()<Odd>() with the run-time parity made a template argument.
+/// fn.template operator()<B>() with the run-time flag b made a template argument.
+template <class Fn>
+decltype(auto) with_flag(bool b, Fn&& fn) {
+  return b ? fn.template operator()<true>() : fn.template operator()<false>();
+}
+/// The same for the parity of a step.
 template <class Fn>
 decltype(auto) with_parity(bool odd, Fn&& fn) {
-  return odd ? fn.template operator()<true>() : fn.template operator()<false>();
+  return with_flag(odd, std::forward<Fn>(fn));
 }
 }  // namespace detail
+using detail::with_flag;
 using detail::with_parity;
 
 template <class L, class B>
@@ -111,6 +118,8 @@ Sponge<L> Solver<L, B>::sponge(const OpenFaces& open) const {
     b.skip[a] = absorbs ? 0 : int(beyond);
   }
   equilibrium<L>(open.rho_inf - 1.0f, open.u_inf[0], open.u_inf[1], open.u_inf[2], b.feq);
+  b.keep_momentum = cfg_.sponge_keeps_momentum;
+  b.rho_inf = open.rho_inf;
   return b;
 }
 
@@ -679,10 +688,12 @@ void Solver<L, B>::step() {
       // the sponge cells' stretches of each row by the sponged variant, the rest by the forced one
       // (with no force its terms add zero)
       const BulkStep<L, Op, Les, Odd, true> lean{f, flags, g, p, {}};
-      const BulkStep<L, Op, Les, Odd, true, true> full{f, flags, g, p, sp};
-      core::for_each_cell_with_row_ends(
-          backend, box, lean, full,
-          RowEndStep<L, Op, Les, Odd, true, true>{full, open, row_types, x_rows, spans});
+      with_flag(cfg_.sponge_keeps_momentum, [&]<bool Keep>() {
+        const BulkStep<L, Op, Les, Odd, true, true, Keep> full{f, flags, g, p, sp};
+        core::for_each_cell_with_row_ends(
+            backend, box, lean, full,
+            RowEndStep<L, Op, Les, Odd, true, true, Keep>{full, open, row_types, x_rows, spans});
+      });
     } else if (has_force) {
       const BulkStep<L, Op, Les, Odd, true> bulk{f, flags, g, p, {}};
       core::for_each_cell_with_row_ends(backend, box, bulk,

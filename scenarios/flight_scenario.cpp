@@ -31,6 +31,8 @@ void read_domain(ParamReader& d, DomainSpec& s) {
   s.tau = d.number("tau", s.tau, 0.5001, 2.0);
   s.sponge_cells = d.integer("sponge_cells", s.sponge_cells, 0, 64);
   s.sponge_inflow = d.boolean("sponge_inflow", s.sponge_inflow);
+  s.sponge_keeps_momentum = d.choice("sponge_target", s.sponge_keeps_momentum ? "momentum" : "far_field",
+                                     {"far_field", "momentum"}) == "momentum";
   s.ease_in_s = d.number("ease_in_s", s.ease_in_s, 0.0, 100);
   s.revoxelise_cells = d.number("revoxelise_cells", s.revoxelise_cells, 0.01, 2.0);
   d.finish();

@@ -29,7 +29,8 @@ struct DomainSpec {
   double tau = 0.51;  // floor of the relaxation time (LES adds its eddy viscosity on top)
   int sponge_cells = 0;
   bool sponge_inflow = false;  // the sponge in front of the inflow faces too, not only the outflow ones
-  double ease_in_s = 0.2;      // the disc forcing rises linearly over this time from the start
+  bool sponge_keeps_momentum = false;  // sponge_target = "momentum" (lbm::SolverConfig)
+  double ease_in_s = 0.2;              // the disc forcing rises linearly over this time from the start
   /// 6-DOF: the fuselage is voxelised anew when its turn since the last time moves its farthest
   /// point by this many cells (between times the wall keeps its place and turns with ω only)
   double revoxelise_cells = 0.25;

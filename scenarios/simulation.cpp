@@ -137,6 +137,7 @@ json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
   cfg.faces.fill(lbm::FaceKind::FarField);
   cfg.sponge_cells = d.sponge_cells;
   cfg.sponge_inflow = d.sponge_inflow;
+  cfg.sponge_keeps_momentum = d.sponge_keeps_momentum;
   auto to_lat = [&](const Vec3& v) {
     return std::array<double, 3>{units.to_lattice_velocity(v.x()), units.to_lattice_velocity(v.y()),
                                  units.to_lattice_velocity(v.z())};

@@ -54,6 +54,7 @@ struct SteadyFlight::Impl {
     cfg.faces.fill(lbm::FaceKind::FarField);
     cfg.sponge_cells = d.sponge_cells;
     cfg.sponge_inflow = d.sponge_inflow;
+    cfg.sponge_keeps_momentum = d.sponge_keeps_momentum;
     solver = std::make_unique<lbm::Solver<lbm::D3Q19>>(cfg);
     const Vec3 cg = cg_lat;
     const long cells =

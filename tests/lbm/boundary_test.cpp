@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 #include "lbm/solver.hpp"
 #include "test_support.hpp"
@@ -168,4 +170,77 @@ TEST(OpenFaces, InflowSpongeDampsDisturbancesAndKeepsTheStream) {
   EXPECT_GT(without, 1e-3);  // the disturbance is still there without the sponge
   EXPECT_LT(with, without / 2.0) << "with " << with << ", without " << without;
   EXPECT_LT(run(true, false), 1e-5);  // the undisturbed stream stays uniform
+}
+
+// The sponge's two targets on one cell's populations (Sponge::relax, post-collision populations
+// relaxed by σ). Far field: towards feq(ρ∞, u∞), which it leaves as it is. Momentum (hover wakes):
+// towards feq(ρ∞, j/ρ∞), so that j is unchanged (to float rounding, 1e-7 of |j|) while ρ − ρ∞
+// shrinks by 1 − σ; the far-field target moves j to (1 − σ) j + σ ρ∞ u∞ — all exact in the algebra
+// of the update.
+TEST(OpenFaces, SpongeTargetsKeepWhatTheyShould) {
+  Sponge<D3Q19> sp;
+  sp.rho_inf = 1.0f;
+  equilibrium<D3Q19>(0.0f, 0.03f, 0.0f, -0.01f, sp.feq);  // u∞ = (0.03, 0, −0.01)
+  float feq_inf[D3Q19::Q];
+  std::copy(std::begin(sp.feq), std::end(sp.feq), feq_inf);
+  float f[D3Q19::Q];
+  equilibrium<D3Q19>(0.02f, -0.04f, 0.05f, 0.02f, f);  // a cell at ρ = 1.02 with its own velocity
+  for (int q = 0; q < D3Q19::Q; ++q) f[q] += 1e-3f * float((q % 3) - 1);  // and a stress part
+  float f0[D3Q19::Q];
+  std::copy(std::begin(f), std::end(f), f0);
+  float d0, jx0, jy0, jz0;
+  moments<D3Q19>(f0, d0, jx0, jy0, jz0);
+  const float sigma = 0.25f;
+
+  sp.keep_momentum = true;
+  sp.relax(sigma, f);  // the run-time choice, as the special cells take it; the bulk's is relax<true>
+  float d, jx, jy, jz;
+  moments<D3Q19>(f, d, jx, jy, jz);
+  EXPECT_NEAR(jx, jx0, 1e-7);
+  EXPECT_NEAR(jy, jy0, 1e-7);
+  EXPECT_NEAR(jz, jz0, 1e-7);
+  EXPECT_NEAR(d, (1.0f - sigma) * d0, 1e-7);  // ρ − ρ∞ shrinks by 1 − σ (ρ∞ = 1: d is ρ − ρ∞)
+
+  sp.keep_momentum = false;
+  float g[D3Q19::Q];
+  std::copy(std::begin(feq_inf), std::end(feq_inf), g);
+  sp.relax(sigma, g);  // the far-field target is a fixed point
+  for (int q = 0; q < D3Q19::Q; ++q) EXPECT_FLOAT_EQ(g[q], feq_inf[q]);
+  std::copy(std::begin(f0), std::end(f0), f);
+  sp.relax(sigma, f);  // and the cell's momentum moves towards ρ∞ u∞ by σ
+  moments<D3Q19>(f, d, jx, jy, jz);
+  EXPECT_NEAR(jx, (1.0f - sigma) * jx0 + sigma * 0.03f, 1e-7);
+  EXPECT_NEAR(jz, (1.0f - sigma) * jz0 + sigma * -0.01f, 1e-7);
+}
+
+// A stream crossing open faces at rest (u∞ = 0: every face an outflow, as in hover) with a 3-cell
+// sponge in front of them. With the momentum target the uniform stream is a steady state of faces
+// and sponge alike and stays as it is (1e-5 of float noise over 200 steps); with the far-field
+// target the sponge takes momentum out of what crosses it, σ ρ u per step in each sponge cell, and
+// the stream slows by more than 10 % (measured: to 0.0042, a twelfth of it) — the drag that made the ground
+// load 1.2–1.4 T in the hover cases (docs/VALIDATION.md).
+TEST(OpenFaces, MomentumSpongeLetsAStreamThroughAndTheFarFieldOneSlowsIt) {
+  const auto run = [](bool keep) {
+    SolverConfig c;
+    c.extent = {16, 12, 12};
+    c.tau = 0.6;
+    c.faces.fill(FaceKind::FarField);
+    c.sponge_cells = 3;
+    c.sponge_keeps_momentum = keep;
+    Solver<D3Q19> s(c);
+    s.initialize_uniform(1.0, {0.05, 0.0, 0.02});
+    s.run(200);
+    double worst = 0.0, mean_ux = 0.0;
+    const auto field = s.macroscopic_field();
+    for (const auto& m : field) {
+      worst = std::max({worst, std::abs(double(m.ux) - 0.05), std::abs(double(m.uy)),
+                        std::abs(double(m.uz) - 0.02), std::abs(double(m.rho) - 1.0)});
+      mean_ux += m.ux / double(field.size());
+    }
+    return std::array<double, 2>{worst, mean_ux};
+  };
+  const auto keep = run(true), drag = run(false);
+  std::printf("[momentum sponge] deviation %.2e; far-field sponge: mean ux %.4f of 0.05\n", keep[0], drag[1]);
+  EXPECT_LT(keep[0], 1e-5);
+  EXPECT_LT(drag[1], 0.9 * 0.05);
 }
