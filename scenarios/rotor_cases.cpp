@@ -64,19 +64,28 @@ double box_momentum_flux_z(const std::vector<lbm::Macro>& f, const lbm::Grid& g,
 struct HoverSetup {
   std::string airfoil_file;
   double radius = 4.2, chord = 0.2, root_cutout = 0.15, collective = 8.0 * kPi / 180, omega = 40;
+  double twist = 0.0;  // linear twist, tip pitch minus hub pitch (negative: washout), rad
   int blades = 2, radial = 12, azimuthal = 36, r_cells = 8;
   double width_r = 5.0, above_r = 5.0, below_r = 5.0, climb_ratio = 0.0, u_wake = 0.1, tau = 0.51;
-  int sponge_cells = 0;          // absorbing layer in front of the outflow faces
-  double sponge_strength = 0.1;  // its relaxation rate at the face
+  int sponge_cells = 0;                // absorbing layer in front of the outflow faces
+  double sponge_strength = 0.1;        // its relaxation rate at the face
+  bool sponge_keeps_momentum = false;  // the sponge damps density and stress only (SolverConfig)
   long steps = 4000, average = 1500;
   double ground_z_r = 0.0;   // disc height above the ground in radii; 0: no ground (out of ground effect)
   double trim_thrust_n = 0;  // > 0: collective trimmed to hold this thrust (integral law)
   double trim_gain = 1e-4;   // rad of collective per step per unit relative thrust error
 };
 
+constexpr int kBlocks = 4;  // blocks of the averaging window for the batch-means standard error
+
 struct HoverResult {
   double thrust_n = 0, induced_velocity_m_s = 0, collective_rad = 0, power_w = 0, momentum_flux_thrust_n = 0;
   double induced_power_w = 0;  // the rotor's work rate on the air, Σ F·u over the disc points
+  // standard error of induced_power_w from the means of kBlocks consecutive blocks of the average
+  // (the wake is unsteady: a batch-means estimate, which holds if the blocks are longer than the
+  // flow's correlation time)
+  double induced_power_se_w = 0;
+  std::vector<double> induced_power_blocks_w;  // the block means, in time order (drift shows here)
   double ground_load_n = 0, climb_speed_m_s = 0, spread_sum_error = 0, dx_m = 0, dt_s = 0;
   json timing;
 };
@@ -89,7 +98,8 @@ void read_rotor(ParamReader& p, const Common& c, HoverSetup& h) {
   h.chord = p.number("chord_m", h.chord, 0.01, 5);
   h.blades = p.integer("blades", h.blades, 1, 12);
   h.root_cutout = p.number("root_cutout_r", h.root_cutout, 0.0, 0.5);
-  h.collective = p.number("collective_deg", h.collective * 180 / kPi, -10, 20) * kPi / 180;
+  h.collective = p.number("collective_deg", h.collective * 180 / kPi, -10, 30) * kPi / 180;
+  h.twist = p.number("twist_deg", h.twist * 180 / kPi, -30, 30) * kPi / 180;
   h.omega = p.number("rotor_rpm", h.omega * 60 / (2 * kPi), 10, 5000) * 2 * kPi / 60;
   h.radial = p.integer("disc_radial", h.radial, 2, 200);
   h.azimuthal = p.integer("disc_azimuthal", h.azimuthal, 8, 720);
@@ -100,6 +110,8 @@ void read_rotor(ParamReader& p, const Common& c, HoverSetup& h) {
   h.tau = p.number("tau", h.tau, 0.5001, 2.0);
   h.sponge_cells = p.integer("sponge_cells", h.sponge_cells, 0, 64);
   h.sponge_strength = p.number("sponge_strength", h.sponge_strength, 0.0, 1.0);
+  h.sponge_keeps_momentum = p.choice("sponge_target", h.sponge_keeps_momentum ? "momentum" : "far_field",
+                                     {"far_field", "momentum"}) == "momentum";
   h.steps = p.integer("steps", h.steps, 10, 10000000);
   h.average = p.integer("average_steps", h.average, 1, 10000000);
   if (h.average >= h.steps) p.reject("average_steps", "must be smaller than steps");
@@ -110,7 +122,7 @@ actuator::RotorGeometry rotor_geometry(const HoverSetup& h, std::shared_ptr<cons
   geo.radius_m = h.radius;
   geo.root_cutout_m = h.root_cutout * h.radius;
   geo.blades = h.blades;
-  geo.stations = {{0.0, h.chord, 0.0}};
+  geo.stations = {{0.0, h.chord, 0.0}, {h.radius, h.chord, h.twist}};
   geo.airfoil = std::move(polar);
   return geo;
 }
@@ -140,6 +152,7 @@ HoverResult simulate_hover(const HoverSetup& h, const Common& c, const std::stri
   cfg.u_inf = {0, 0, -units.to_lattice_velocity(v_climb)};
   cfg.sponge_cells = h.sponge_cells;
   cfg.sponge_strength = h.sponge_strength;
+  cfg.sponge_keeps_momentum = h.sponge_keeps_momentum;
   lbm::Solver<L> s(cfg);
   const double cxy = 0.5 * (nxy - 1), chub = below_cells;
   if (ground) s.set_ground(chub - h.ground_z_r * h.r_cells, {0, 0, 0});
@@ -162,6 +175,7 @@ HoverResult simulate_hover(const HoverSetup& h, const Common& c, const std::stri
   HoverResult r;
   double thrust_sum = 0, vi_sum = 0, flux_sum = 0, power_sum = 0, ground_sum = 0, theta_sum = 0, air_sum = 0;
   long n_avg = 0, n_flux = 0;
+  double air_block[kBlocks] = {}, n_block[kBlocks] = {};
   double theta = h.collective;
   const auto& d = rotor.disc();
   double annulus = 0;  // Σ r over the radial points: the area weight of a ring of points
@@ -178,6 +192,8 @@ HoverResult simulate_hover(const HoverSetup& h, const Common& c, const std::stri
       thrust_sum += st.loads.thrust_n;
       power_sum += st.loads.power_w;
       air_sum += st.loads.air_power_w;
+      const long b = (n - (h.steps - h.average)) * kBlocks / h.average;
+      air_block[b] += st.loads.air_power_w, n_block[b] += 1;
       theta_sum += theta;
       // area-weighted mean of the induced velocity at the disc: −(u_z + V_c) in hub axes
       const auto u = sampler(rotor.sample_points(pose));
@@ -202,6 +218,14 @@ HoverResult simulate_hover(const HoverSetup& h, const Common& c, const std::stri
   r.induced_velocity_m_s = vi_sum / n_avg;
   r.power_w = power_sum / n_avg;
   r.induced_power_w = air_sum / n_avg;
+  if (h.average >= kBlocks) {
+    double var = 0;
+    for (int b = 0; b < kBlocks; ++b) {
+      r.induced_power_blocks_w.push_back(air_block[b] / n_block[b]);
+      var += std::pow(r.induced_power_blocks_w.back() - r.induced_power_w, 2);
+    }
+    r.induced_power_se_w = std::sqrt(var / (kBlocks - 1) / kBlocks);
+  }
   r.collective_rad = theta_sum / n_avg;
   r.momentum_flux_thrust_n = box ? -units.to_si_force(flux_sum / std::max(n_flux, 1L)) : 0.0;
   r.ground_load_n = ground ? ground_sum / std::max(n_flux, 1L) : 0.0;
@@ -238,6 +262,7 @@ json rotor_hover(ParamReader& p, const Common& c) {
               {"c_t", actuator::thrust_coefficient(r.thrust_n, rho, h.radius, h.omega)},
               {"power_w", r.power_w},
               {"induced_power_w", r.induced_power_w},
+              {"induced_power_standard_error_w", r.induced_power_se_w},
               // the power given to the air over momentum theory's T (V_c + v_i) (κ, Leishman 2006, §3.3)
               {"induced_power_factor", r.induced_power_w / (r.thrust_n * (vc + v_mt))},
               {"induced_velocity_m_s", r.induced_velocity_m_s},
@@ -264,10 +289,14 @@ json rotor_hover(ParamReader& p, const Common& c) {
 /// Cheeseman & Bennett (ARC R&M 3021, 1955), image method: v_IGE/v_OGE = 1 − (R/4z)², the same as
 /// T_IGE/T_OGE = 1/(1 − (R/4z)²) at constant power; Hayden (J. AHS 21(4), 1976), fit to flight data:
 /// P_IGE/P_OGE = 1/(0.9926 + 0.0379 (2R/z)²). Criteria (issue 4): within 5 % of Cheeseman–Bennett at
-/// z/R ≥ 1, and the ratio increasing with height.
+/// z/R ≥ 1, and the ratio increasing with height. The sponge in front of the faces keeps momentum
+/// by default here (SolverConfig::sponge_keeps_momentum): one that relaxes towards the air at rest
+/// drags the wall jet leaving through the side faces and the OGE wake through the bottom one, which
+/// raised the ground's load to 1.2–1.4 T and moved the ratio at z/R = 1 by 2–4 points with the box.
 template <class L>
 json rotor_ground_effect(ParamReader& p, const Common& c) {
   HoverSetup h;
+  h.sponge_keeps_momentum = true;  // the wall jet and the OGE wake cross the faces: no drag on them
   read_rotor(p, c, h);
   const std::vector<double> heights = p.numbers("heights_r", {0.5, 0.75, 1.0, 1.5, 2.0}, 0.3, 20.0);
   h.trim_gain = p.number("trim_gain", 1e-4, 1e-7, 1e-2);
@@ -278,7 +307,13 @@ json rotor_ground_effect(ParamReader& p, const Common& c) {
                 {"induced_velocity_m_s", oge.induced_velocity_m_s},
                 {"power_w", oge.power_w},
                 {"induced_power_w", oge.induced_power_w},
-                {"collective_deg", oge.collective_rad * 180 / kPi}};
+                {"induced_power_standard_error_w", oge.induced_power_se_w},
+                {"induced_power_blocks_w", oge.induced_power_blocks_w},
+                {"collective_deg", oge.collective_rad * 180 / kPi},
+                // P_i over momentum theory's T v_h: 1 for uniform inflow, the image model's assumption
+                {"induced_power_factor",
+                 oge.induced_power_w /
+                     (oge.thrust_n * std::sqrt(oge.thrust_n / (2 * 1.225 * kPi * h.radius * h.radius)))}};
   h.trim_thrust_n = oge.thrust_n;
   double previous = 0.0, worst = 0.0;
   bool monotone = true;
@@ -294,13 +329,19 @@ json rotor_ground_effect(ParamReader& p, const Common& c) {
     out["table"].push_back({{"z_over_r", z},
                             {"inflow_ratio", inflow_ratio},
                             {"induced_power_ratio", power_ratio},
+                            // batch-means standard error of the ratio, both runs' errors combined
+                            {"induced_power_ratio_standard_error",
+                             power_ratio * std::hypot(r.induced_power_se_w / r.induced_power_w,
+                                                      oge.induced_power_se_w / oge.induced_power_w)},
                             {"cheeseman_bennett", cb},
                             {"hayden", hayden},
+                            {"induced_power_blocks_w", r.induced_power_blocks_w},
                             {"thrust_ratio", r.thrust_n / oge.thrust_n},
                             {"total_power_ratio", r.power_w / oge.power_w},
                             {"collective_deg", r.collective_rad * 180 / kPi},
                             {"ground_gauge_load_over_thrust", r.ground_load_n / r.thrust_n},
-                            {"error_vs_cheeseman_bennett", err_cb}});
+                            {"error_vs_cheeseman_bennett", err_cb},
+                            {"error_vs_hayden", std::abs(power_ratio / hayden - 1)}});
     if (z >= 1.0) worst = std::max(worst, err_cb);
     if (previous > 0 && power_ratio <= previous) monotone = false;
     previous = power_ratio;
@@ -410,6 +451,7 @@ json rotor_autorotation(ParamReader& p, const Common& c) {
   cfg.u_inf = {-u_lat, 0, 0};  // the aircraft flies along +x
   cfg.sponge_cells = h.sponge_cells;
   cfg.sponge_strength = h.sponge_strength;
+  cfg.sponge_keeps_momentum = h.sponge_keeps_momentum;
   lbm::Solver<L> s(cfg);
   s.commit_geometry();
   s.initialize_uniform(1.0, cfg.u_inf);
@@ -511,6 +553,7 @@ json rotor_spin(ParamReader& p, const Common& c) {
   cfg.faces.fill(lbm::FaceKind::FarField);
   cfg.sponge_cells = h.sponge_cells;
   cfg.sponge_strength = h.sponge_strength;
+  cfg.sponge_keeps_momentum = h.sponge_keeps_momentum;
   lbm::Solver<L> s(cfg);
   s.commit_geometry();
   s.initialize_uniform(1.0, {0, 0, 0});
