@@ -15,6 +15,8 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 const std::string kNaca0015 =
     std::string(GYRO_SOURCE_DIR) + "/data/airfoils/naca0015_sheldahl_klimas_1981.txt";
+const std::string kNaca0012 =
+    std::string(GYRO_SOURCE_DIR) + "/data/airfoils/naca0012_sheldahl_klimas_1981.txt";
 
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + name;
@@ -43,6 +45,29 @@ TEST(AirfoilTable, ShippedNaca0015MatchesSourceRows) {
   const auto post = t.at(90 * kDeg, 2.0e6, 0.0);  // post-stall set: "90 0.0900 1.8000"
   EXPECT_NEAR(post.cl, 0.09, 1e-12);
   EXPECT_NEAR(post.cd, 1.80, 1e-12);
+}
+
+// The shipped NACA 0012 table (SAND80-2114, Re = 360 000) reproduces its source rows, on both sides:
+// the stall (10°: 0.9811, 0.0184), the row its carrier listed as a second 15° (16°: 0.3792, 0.2100),
+// the post-stall set (90°: 0.0700, 1.8000; −45° mirrored from 45°: 1.0850, 1.0750), and the only
+// Reynolds number is held beyond it.
+TEST(AirfoilTable, ShippedNaca0012MatchesSourceRows) {
+  const AirfoilTable t = load_airfoil_table(kNaca0012);
+  EXPECT_EQ(t.name(), "NACA 0012");
+  ASSERT_EQ(t.tables().size(), 1u);
+  const auto stall = t.at(10 * kDeg, 3.6e5, 0.0);
+  EXPECT_NEAR(stall.cl, 0.9811, 1e-12);
+  EXPECT_NEAR(stall.cd, 0.0184, 1e-12);
+  const auto r16 = t.at(16 * kDeg, 3.6e5, 0.0);
+  EXPECT_NEAR(r16.cl, 0.3792, 1e-12);
+  EXPECT_NEAR(r16.cd, 0.2100, 1e-12);
+  const auto r90 = t.at(90 * kDeg, 3.6e5, 0.0);
+  EXPECT_NEAR(r90.cl, 0.07, 1e-12);
+  EXPECT_NEAR(r90.cd, 1.80, 1e-12);
+  const auto m45 = t.at(-45 * kDeg, 3.6e5, 0.0);
+  EXPECT_NEAR(m45.cl, -1.0850, 1e-12);
+  EXPECT_NEAR(m45.cd, 1.0750, 1e-12);
+  EXPECT_NEAR(t.at(10 * kDeg, 2e6, 0.0).cl, 0.9811, 1e-12);  // one table: held at every Re
 }
 
 // A symmetric section: cl odd and cd even in α, over the whole circle, and −180° ≡ 180°.
