@@ -67,16 +67,21 @@ inline void moments(const float (&fs)[L::Q], float& drho, float& jx, float& jy, 
   }
 }
 
-/// Shifted second-order equilibrium: feq_i − w_i = w_i (δρ + ρ(3 c·u + 4.5 (c·u)² − 1.5 u²)).
+/// Shifted second-order equilibrium of population i: feq_i − w_i = w_i (δρ + ρ(3 c·u + 4.5 (c·u)² −
+/// 1.5 u²)), u2 = 1.5 u² given. One population at a time, for a kernel that must not hold a second
+/// array of Q values (it would spill the vector registers, see collide).
+template <class L>
+inline float equilibrium_at(int i, float drho, float ux, float uy, float uz, float u2) {
+  const float cu = cdot(L::cx(i), L::cy(i), L::cz(i), ux, uy, uz);
+  return L::w(i) * (drho + (1.0f + drho) * (3.0f * cu + 4.5f * cu * cu - u2));
+}
+
+/// All Q of them.
 template <class L>
 inline void equilibrium(float drho, float ux, float uy, float uz, float (&feq)[L::Q]) {
-  const float rho = 1.0f + drho;
   const float u2 = 1.5f * (ux * ux + uy * uy + uz * uz);
   GYRO_UNROLL
-  for (int i = 0; i < L::Q; ++i) {
-    const float cu = cdot(L::cx(i), L::cy(i), L::cz(i), ux, uy, uz);
-    feq[i] = L::w(i) * (drho + rho * (3.0f * cu + 4.5f * cu * cu - u2));
-  }
+  for (int i = 0; i < L::Q; ++i) feq[i] = equilibrium_at<L>(i, drho, ux, uy, uz, u2);
 }
 
 /// Collide in place. fx, fy, fz: total force density on the cell (uniform + sparse). The velocity

@@ -71,10 +71,10 @@ inline int min_of(int a, int b) { return a < b ? a : b; }
 /// Absorbing layer in front of the Outflow faces: it damps what leaves so that it does not reflect.
 /// With `sponge_inflow`, also in front of the Inflow faces, where it damps the checkerboard that the
 /// face's equilibrium populations (no non-equilibrium part) excite at τ near ½. Every sponge cell
-/// relaxes towards feq(ρ∞, u∞), or towards feq(ρ∞, j/ρ∞) with its own momentum j (relax); the rate, ramped
-/// quadratically from `strength` at the face to 0, follows from the cell's distance to the nearest
-/// face that absorbs in this step (one that does not is pushed `skip` cells away). Both the bulk and
-/// the special-cell kernels take it from here.
+/// relaxes towards feq(ρ∞, u∞), or towards feq(ρ∞, j/ρ∞) with its own momentum j (relax); the
+/// rate, ramped quadratically from `strength` at the face to 0, follows from the cell's distance to
+/// the nearest face that absorbs in this step (one that does not is pushed `skip` cells away). Both
+/// the bulk and the special-cell kernels take it from here.
 template <class L>
 struct Sponge {
   int thickness = 1;
@@ -101,8 +101,7 @@ struct Sponge {
   /// is unchanged and only the density and the non-equilibrium part are damped. Keep is a template
   /// argument, not a branch: a branch on keep_momentum kept GCC 12 from vectorizing the row-end
   /// loops (RowEndStep::rows), and a blend of the two targets computed per cell made the flights'
-  /// frame 3–4 % slower (2026-12-18). The per-cell target is computed population by population, as
-  /// in collide, without an array of it.
+  /// frame 3–4 % slower (2026-12-18). The per-cell target is computed population by population.
   template <bool Keep>
   GYRO_INLINE void relax(float sigma, float (&fs)[L::Q]) const {
     if constexpr (!Keep) {
@@ -113,13 +112,10 @@ struct Sponge {
       moments<L>(fs, drho, jx, jy, jz);
       const float inv = 1.0f / rho_inf;
       const float ux = jx * inv, uy = jy * inv, uz = jz * inv;
-      const float d = rho_inf - 1.0f, u2 = 1.5f * (ux * ux + uy * uy + uz * uz);
+      const float u2 = 1.5f * (ux * ux + uy * uy + uz * uz);
       GYRO_UNROLL
-      for (int q = 0; q < L::Q; ++q) {
-        const float cu = cdot(L::cx(q), L::cy(q), L::cz(q), ux, uy, uz);
-        const float target = L::w(q) * (d + rho_inf * (3.0f * cu + 4.5f * cu * cu - u2));  // equilibrium<L>
-        fs[q] += sigma * (target - fs[q]);
-      }
+      for (int q = 0; q < L::Q; ++q)
+        fs[q] += sigma * (equilibrium_at<L>(q, rho_inf - 1.0f, ux, uy, uz, u2) - fs[q]);
     }
   }
   /// The same with the choice made at run time (the scalar special-cell kernel).
@@ -253,10 +249,10 @@ GYRO_INLINE void load_cell(const float* f, Index N, Index n, Neighbours<L> nb, f
 /// Force with Sponged, the one the flights take on the cells near their far-field faces: cells whose
 /// only flag is the sponge bit are relaxed here after the collision, as SpecialStep relaxes them
 /// (same rate, same target), branch-free, sigma = 0 outside the layer; Keep picks the sponge's
-/// momentum-keeping target (Sponge::relax). Sponged runs only on the
-/// stretches of each row that hold sponge cells (RowEndStep::begin's plan): on every cell, with a
-/// zero rate off the layer, it made the forced step 1.21–1.25× the lean one instead of 1.08–1.11×
-/// (128³ D3Q19 TRT, 2 threads, 2026-12-17).
+/// momentum-keeping target (Sponge::relax). Sponged runs only on the stretches of each row that
+/// hold sponge cells (RowEndStep::begin's plan): on every cell, with a zero rate off the layer, it
+/// made the forced step 1.21–1.25× the lean one instead of 1.08–1.11× (128³ D3Q19 TRT, 2 threads,
+/// 2026-12-17).
 template <class L, class Op, bool Les, bool Odd, bool Force, bool Sponged = false, bool Keep = false>
 struct BulkStep {
   float* f;

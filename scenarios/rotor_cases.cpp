@@ -78,14 +78,23 @@ struct HoverSetup {
 
 constexpr int kBlocks = 4;  // blocks of the averaging window for the batch-means standard error
 
+/// Standard error of the mean of a time series from its block means (batch means: it holds if the
+/// blocks are longer than the flow's correlation time); 0 without blocks.
+double batch_means_error(const std::vector<double>& blocks) {
+  const double n = double(blocks.size());
+  if (n < 2) return 0.0;
+  double mean = 0, var = 0;
+  for (double b : blocks) mean += b / n;
+  for (double b : blocks) var += (b - mean) * (b - mean);
+  return std::sqrt(var / (n - 1) / n);
+}
+
 struct HoverResult {
   double thrust_n = 0, induced_velocity_m_s = 0, collective_rad = 0, power_w = 0, momentum_flux_thrust_n = 0;
   double induced_power_w = 0;  // the rotor's work rate on the air, Σ F·u over the disc points
-  // standard error of induced_power_w from the means of kBlocks consecutive blocks of the average
-  // (the wake is unsteady: a batch-means estimate, which holds if the blocks are longer than the
-  // flow's correlation time)
-  double induced_power_se_w = 0;
-  std::vector<double> induced_power_blocks_w;  // the block means, in time order (drift shows here)
+  // the means of kBlocks consecutive blocks of the average, in time order (drift shows here; empty
+  // for an average shorter than kBlocks steps)
+  std::vector<double> induced_power_blocks_w;
   double ground_load_n = 0, climb_speed_m_s = 0, spread_sum_error = 0, dx_m = 0, dt_s = 0;
   json timing;
 };
@@ -218,14 +227,8 @@ HoverResult simulate_hover(const HoverSetup& h, const Common& c, const std::stri
   r.induced_velocity_m_s = vi_sum / n_avg;
   r.power_w = power_sum / n_avg;
   r.induced_power_w = air_sum / n_avg;
-  if (h.average >= kBlocks) {
-    double var = 0;
-    for (int b = 0; b < kBlocks; ++b) {
-      r.induced_power_blocks_w.push_back(air_block[b] / n_block[b]);
-      var += std::pow(r.induced_power_blocks_w.back() - r.induced_power_w, 2);
-    }
-    r.induced_power_se_w = std::sqrt(var / (kBlocks - 1) / kBlocks);
-  }
+  if (h.average >= kBlocks)
+    for (int b = 0; b < kBlocks; ++b) r.induced_power_blocks_w.push_back(air_block[b] / n_block[b]);
   r.collective_rad = theta_sum / n_avg;
   r.momentum_flux_thrust_n = box ? -units.to_si_force(flux_sum / std::max(n_flux, 1L)) : 0.0;
   r.ground_load_n = ground ? ground_sum / std::max(n_flux, 1L) : 0.0;
@@ -262,7 +265,7 @@ json rotor_hover(ParamReader& p, const Common& c) {
               {"c_t", actuator::thrust_coefficient(r.thrust_n, rho, h.radius, h.omega)},
               {"power_w", r.power_w},
               {"induced_power_w", r.induced_power_w},
-              {"induced_power_standard_error_w", r.induced_power_se_w},
+              {"induced_power_standard_error_w", batch_means_error(r.induced_power_blocks_w)},
               // the power given to the air over momentum theory's T (V_c + v_i) (κ, Leishman 2006, §3.3)
               {"induced_power_factor", r.induced_power_w / (r.thrust_n * (vc + v_mt))},
               {"induced_velocity_m_s", r.induced_velocity_m_s},
@@ -307,13 +310,14 @@ json rotor_ground_effect(ParamReader& p, const Common& c) {
                 {"induced_velocity_m_s", oge.induced_velocity_m_s},
                 {"power_w", oge.power_w},
                 {"induced_power_w", oge.induced_power_w},
-                {"induced_power_standard_error_w", oge.induced_power_se_w},
+                {"induced_power_standard_error_w", batch_means_error(oge.induced_power_blocks_w)},
                 {"induced_power_blocks_w", oge.induced_power_blocks_w},
                 {"collective_deg", oge.collective_rad * 180 / kPi},
                 // P_i over momentum theory's T v_h: 1 for uniform inflow, the image model's assumption
                 {"induced_power_factor",
                  oge.induced_power_w /
                      (oge.thrust_n * std::sqrt(oge.thrust_n / (2 * 1.225 * kPi * h.radius * h.radius)))}};
+  const double oge_rel_error = batch_means_error(oge.induced_power_blocks_w) / oge.induced_power_w;
   h.trim_thrust_n = oge.thrust_n;
   double previous = 0.0, worst = 0.0;
   bool monotone = true;
@@ -326,22 +330,22 @@ json rotor_ground_effect(ParamReader& p, const Common& c) {
     const double cb = 1.0 - 1.0 / (16.0 * z * z);
     const double hayden = 1.0 / (0.9926 + 0.0379 * 4.0 / (z * z));
     const double err_cb = std::abs(power_ratio / cb - 1);
-    out["table"].push_back({{"z_over_r", z},
-                            {"inflow_ratio", inflow_ratio},
-                            {"induced_power_ratio", power_ratio},
-                            // batch-means standard error of the ratio, both runs' errors combined
-                            {"induced_power_ratio_standard_error",
-                             power_ratio * std::hypot(r.induced_power_se_w / r.induced_power_w,
-                                                      oge.induced_power_se_w / oge.induced_power_w)},
-                            {"cheeseman_bennett", cb},
-                            {"hayden", hayden},
-                            {"induced_power_blocks_w", r.induced_power_blocks_w},
-                            {"thrust_ratio", r.thrust_n / oge.thrust_n},
-                            {"total_power_ratio", r.power_w / oge.power_w},
-                            {"collective_deg", r.collective_rad * 180 / kPi},
-                            {"ground_gauge_load_over_thrust", r.ground_load_n / r.thrust_n},
-                            {"error_vs_cheeseman_bennett", err_cb},
-                            {"error_vs_hayden", std::abs(power_ratio / hayden - 1)}});
+    const double rel_error = batch_means_error(r.induced_power_blocks_w) / r.induced_power_w;
+    out["table"].push_back(
+        {{"z_over_r", z},
+         {"inflow_ratio", inflow_ratio},
+         {"induced_power_ratio", power_ratio},
+         // batch-means standard error of the ratio, both runs' errors combined
+         {"induced_power_ratio_standard_error", power_ratio * std::hypot(rel_error, oge_rel_error)},
+         {"cheeseman_bennett", cb},
+         {"hayden", hayden},
+         {"induced_power_blocks_w", r.induced_power_blocks_w},
+         {"thrust_ratio", r.thrust_n / oge.thrust_n},
+         {"total_power_ratio", r.power_w / oge.power_w},
+         {"collective_deg", r.collective_rad * 180 / kPi},
+         {"ground_gauge_load_over_thrust", r.ground_load_n / r.thrust_n},
+         {"error_vs_cheeseman_bennett", err_cb},
+         {"error_vs_hayden", std::abs(power_ratio / hayden - 1)}});
     if (z >= 1.0) worst = std::max(worst, err_cb);
     if (previous > 0 && power_ratio <= previous) monotone = false;
     previous = power_ratio;
