@@ -150,4 +150,47 @@ struct LinkPrepass {
   }
 };
 
+/// A row of the ground's wall links along one direction: every cell i in [1, nx − 1) of row (j, k)
+/// has a link along c_d into the ground and fluid behind it (no gap), and its link's ends lie at the
+/// same offsets from it, so that every address of the row is its cell's plus a constant. The bulk of
+/// the ground's links (all of them where no body touches the ground) live in such rows instead of
+/// the table.
+struct GroundLinkRow {
+  Index n0;      // the row's cell at i = 0: cell i is n0 + i
+  Index ahead;   // (n + c_d) − n, with wrap
+  Index behind;  // (n − c_d) − n, with wrap
+  std::int32_t j, k, d;
+};
+
+/// LinkPrepass for the ground's link rows, (i, r) the cell i of row r: the same formula, with q,
+/// κ and the slots' offsets the row's, so that the loop over i is contiguous and vectorizes. The
+/// table's pre-pass ran scalar over the links' records (40 bytes each) and cost 3–9 % of the
+/// aircraft frame's step at 128³ (docs/BENCHMARKS.md).
+template <class L, bool LastOdd>
+struct GroundRowPrepass {
+  float* f;
+  const GroundLinkRow* rows;
+  Index N;  // slot stride, Grid::slot
+  GroundPlane ground;
+  WallMotion walls;
+
+  GYRO_INLINE void operator()(int i, int r, int) const {
+    const GroundLinkRow row = rows[r];
+    const int d = row.d, mat = ground.material;
+    const int db = (d & 1) ? d + 1 : d - 1;
+    const float cx = float(L::cx(d)), cy = float(L::cy(d)), cz = float(L::cz(d));
+    float q = float(row.k) - ground.z;
+    q = q < 1e-3f ? 1e-3f : (q > 1.0f ? 1.0f : q);
+    const float kappa = (1.0f - 2.0f * q) / (1.0f + 2.0f * q);
+    const Index n = row.n0 + i;
+    const float cu =
+        walls.c_dot_u(mat, cx, cy, cz, float(i) + q * cx, float(row.j) + q * cy, float(row.k) + q * cz);
+    const float wall = 6.0f * L::w(d) * cu;
+    const float fd = f[post_slot_of<LastOdd>(N, n, n + row.ahead, d)];
+    const float fdb = f[post_slot_of<LastOdd>(N, n, n + row.behind, db)];
+    const float fb_d = f[post_slot_of<LastOdd>(N, n + row.behind, n, d)];  // f*_d(n − c_d)
+    f[post_slot_of<!LastOdd>(N, n, n + row.ahead, d)] = fd + kappa * (fb_d - fdb) - (1.0f + kappa) * wall;
+  }
+};
+
 }  // namespace gyro::lbm

@@ -201,6 +201,8 @@ class Solver {
   /// Parity of the step that left the state in memory (initialize stores it as an odd one).
   bool last_step_odd() const { return (steps_ % 2) == 0; }
   void compute_link_fractions(const std::vector<Index>& near);
+  // moves the ground's links that fill whole rows [1, nx − 1) out of the sorted table, as rows
+  std::vector<GroundLinkRow> take_ground_rows(std::vector<WallLink>& table) const;
   /// Bit f (x− 0, x+ 1) set where the x face's state is found by the row-end kernel: an open face
   /// that reads the inner cell (not Equilibrium), with an inner cell one in (nx ≥ 3).
   int x_face_state_by_rows() const {
@@ -229,8 +231,10 @@ class Solver {
   std::vector<Index> near_host_;  // the same list on the host
   Index near_solid_count_ = 0;
   core::Buffer<float, B> link_q_;         // Q per near-solid cell
-  core::Buffer<WallLink, B> wall_links_;  // every wall link, for the pre-pass
+  core::Buffer<WallLink, B> wall_links_;  // the wall links not in ground_rows_, for the pre-pass
   Index wall_link_count_ = 0;
+  core::Buffer<GroundLinkRow, B> ground_rows_;  // the ground's links by rows (GroundRowPrepass)
+  int ground_row_count_ = 0;
   mutable bool links_stale_ = true;
   std::array<std::function<bool(const std::array<double, 3>&)>, kMaxMaterials> surfaces_{};
   GroundPlane ground_;

@@ -129,12 +129,17 @@ void Solver<L, B>::refresh_links() const {
     // the links are a cache of the state: recompute what comes back from the walls (LinkPrepass)
     links_stale_ = false;
     const TimePoint t0 = now();
-    if (wall_link_count_ > 0)
-      with_parity(last_step_odd(), [&]<bool LastOdd>() {
-        // it writes into the populations' wall slots, which hold nothing of the state (links.hpp)
+    with_parity(last_step_odd(), [&]<bool LastOdd>() {
+      // it writes into the populations' wall slots, which hold nothing of the state (links.hpp)
+      if (wall_link_count_ > 0) {
         LinkPrepass<L, LastOdd> k{f_.data(), wall_links_.data(), grid_.slot, ground_, walls_};
         core::for_each_index(B{}, wall_link_count_, k);
-      });
+      }
+      if (ground_row_count_ > 0) {
+        GroundRowPrepass<L, LastOdd> k{f_.data(), ground_rows_.data(), grid_.slot, ground_, walls_};
+        core::for_each_cell(B{}, core::Box3{{1, 0, 0}, {grid_.nx - 1, ground_row_count_, 1}}, k);
+      }
+    });
     profile_.link_prepass += since(t0);
   }
 }
@@ -183,9 +188,44 @@ void Solver<L, B>::compute_link_fractions(const std::vector<Index>& near) {
   // by direction, then cell: neighbouring links of the pre-pass touch neighbouring addresses
   std::sort(table.begin(), table.end(),
             [](const WallLink& a, const WallLink& b) { return a.d != b.d ? a.d < b.d : a.n < b.n; });
+  const std::vector<GroundLinkRow> rows = take_ground_rows(table);
+  ground_row_count_ = int(rows.size());
+  ground_rows_ = core::Buffer<GroundLinkRow, B>(Index(rows.size()));
+  ground_rows_.copy_from_host(rows.data(), Index(rows.size()));
   wall_link_count_ = Index(table.size());
   wall_links_ = core::Buffer<WallLink, B>(wall_link_count_);
   wall_links_.copy_from_host(table.data(), wall_link_count_);
+}
+
+template <class L, class B>
+std::vector<GroundLinkRow> Solver<L, B>::take_ground_rows(std::vector<WallLink>& table) const {
+  // the table is sorted by direction, then cell: a row's links are consecutive in it
+  const Grid& g = grid_;
+  const int len = g.nx - 2;
+  std::vector<GroundLinkRow> rows;
+  if (ground_.material < 0 || len < 1) return rows;
+  auto regular = [&](const WallLink& l, const WallLink& first) {
+    return l.material == ground_.material && !l.gap && l.d == first.d && l.j == first.j && l.k == first.k &&
+           l.ahead - l.n == first.ahead - first.n && l.behind - l.n == first.behind - first.n;
+  };
+  std::vector<WallLink> rest;
+  rest.reserve(table.size());
+  for (std::size_t a = 0; a < table.size();) {
+    const WallLink& first = table[a];
+    std::size_t b = a + 1;
+    if (first.i == 1 && first.material == ground_.material && !first.gap)
+      while (b < table.size() && b - a < std::size_t(len) && table[b].i == first.i + int(b - a) &&
+             regular(table[b], first))
+        ++b;
+    if (first.i == 1 && first.material == ground_.material && !first.gap && b - a == std::size_t(len)) {
+      rows.push_back({first.n - 1, first.ahead - first.n, first.behind - first.n, first.j, first.k, first.d});
+    } else {
+      rest.insert(rest.end(), table.begin() + std::ptrdiff_t(a), table.begin() + std::ptrdiff_t(b));
+    }
+    a = b;
+  }
+  table.swap(rest);
+  return rows;
 }
 
 template <class L, class B>

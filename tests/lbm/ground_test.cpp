@@ -84,3 +84,65 @@ TEST(Ground, RestingFluidLeavesNoGaugeLoad) {
   for (float p : loads.pressure) EXPECT_NEAR(p, 0.0f, 1e-6f);
   EXPECT_NEAR(loads.force[2], 0.0, 1e-5);
 }
+
+// The ground's links that fill whole rows are updated by rows (GroundRowPrepass), the rest from the
+// link table (LinkPrepass); both must return the same populations. The same ground as a voxel body
+// of another material, its wall fraction found from a surface function and every link in the
+// table, is the reference: after 30 steps from a sheared, swirling start with a sliding ground, both
+// solvers' populations agree to float round-off (the surface's q comes from a bisection in double,
+// the plane's from k − z_g in float: they differ by ~1e-7, and the populations by less than 1e-6).
+// A small box standing on the ground sends the rows through its foot back to the table, and the
+// periodic x ends' links (which wrap) are in the table too, so both paths run in one solver.
+TEST(Ground, LinkRowsMatchTheLinkTable) {
+  SolverConfig c;
+  c.extent = {12, 6, 9};
+  c.tau = 0.56;
+  const double z_g = 2.3;
+  const std::array<double, 3> u_g{-0.04, 0.01, 0.0};
+  auto start = [](int i, int j, int k, double& rho, std::array<double, 3>& u) {
+    rho = 1.0 + 0.01 * std::sin(0.7 * i + 0.3 * k);
+    u = {0.03 * std::cos(0.5 * j + 0.2 * k), 0.02 * std::sin(0.4 * i), 0.01 * std::cos(0.9 * i + 0.6 * j)};
+  };
+  // a lid on top, so that no link reaches the ground through the periodic z wrap (the plane's q
+  // assumes its links come from above)
+  auto foot = [&](Solver<D3Q19>& s) {
+    for (int k = 3; k < 5; ++k) s.set_solid(5, 2, k, 2);
+    for (int j = 0; j < c.extent.ny; ++j)
+      for (int i = 0; i < c.extent.nx; ++i) s.set_solid(i, j, c.extent.nz - 1, 3);
+  };
+  Solver<D3Q19> plane(c), voxels(c), still(c);
+  plane.set_ground(z_g, u_g);
+  still.set_ground(z_g, {0, 0, 0});
+  foot(plane);
+  foot(still);
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < c.extent.ny; ++j)
+      for (int i = 0; i < c.extent.nx; ++i) voxels.set_solid(i, j, k, 1);
+  voxels.set_surface(1, [&](const std::array<double, 3>& x) { return x[2] < z_g; });
+  voxels.set_wall_motion(1, u_g);
+  foot(voxels);
+  for (Solver<D3Q19>* s : {&plane, &voxels, &still}) {
+    s->commit_geometry();
+    s->initialize(start);
+    s->run(30);
+  }
+  const std::vector<float> a = plane.populations_host(), b = voxels.populations_host(),
+                           r = still.populations_host();
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0.0, sliding = 0.0;
+  const Grid& g = plane.grid();
+  for (int k = 3; k < c.extent.nz; ++k)  // the fluid cells' populations (the solids' slots differ by design)
+    for (int j = 0; j < c.extent.ny; ++j)
+      for (int i = 0; i < c.extent.nx; ++i) {
+        if (plane.is_solid(i, j, k)) continue;
+        for (int q = 0; q < D3Q19::Q; ++q) {
+          const std::size_t at = std::size_t(q) * std::size_t(g.slot) + std::size_t(g.linear(i, j, k));
+          worst = std::max(worst, double(std::abs(a[at] - b[at])));
+          sliding = std::max(sliding, double(std::abs(a[at] - r[at])));
+        }
+      }
+  EXPECT_LT(worst, 1e-6);
+  // the links matter here: the sliding ground's wall term (6 w c·u_g, up to 7e-3 a link and step)
+  // moves the populations by far more than the tolerance against a ground at rest
+  EXPECT_GT(sliding, 1e-4);
+}
