@@ -118,6 +118,29 @@ struct WallLink {
   std::int32_t gap;  // 1 where n − c_d is solid too: the link falls back to half-way
 };
 
+/// The returning population of the link from cell n (at i, j, k) along c_d into a solid of material
+/// `mat`, its ends at `ahead` = n + c_d and `behind` = n − c_d, the wall at fraction q of the link,
+/// written into its returning_slot from the state after a step of parity LastOdd (the formula at the
+/// top; with `gap`, half-way). LinkPrepass and GroundRowPrepass both write it.
+template <class L, bool LastOdd>
+GYRO_INLINE void write_returning(float* f, Index N, const WallMotion& walls, Index n, Index ahead,
+                                 Index behind, int i, int j, int k, int d, int mat, float q, bool gap) {
+  const int db = (d & 1) ? d + 1 : d - 1;
+  const float cx = float(L::cx(d)), cy = float(L::cy(d)), cz = float(L::cz(d));
+  q = q < 1e-3f ? 1e-3f : (q > 1.0f ? 1.0f : q);
+  const float cu = walls.c_dot_u(mat, cx, cy, cz, float(i) + q * cx, float(j) + q * cy, float(k) + q * cz);
+  const float wall = 6.0f * L::w(d) * cu;
+  const float fd = f[post_slot_of<LastOdd>(N, n, ahead, d)];
+  float out = fd - wall;  // one-cell gap: half-way
+  if (!gap) {
+    const float fdb = f[post_slot_of<LastOdd>(N, n, behind, db)];
+    const float fb_d = f[post_slot_of<LastOdd>(N, behind, n, d)];  // f*_d(n − c_d)
+    const float kappa = (1.0f - 2.0f * q) / (1.0f + 2.0f * q);
+    out = fd + kappa * (fb_d - fdb) - (1.0f + kappa) * wall;
+  }
+  f[post_slot_of<!LastOdd>(N, n, ahead, d)] = out;  // returning_slot
+}
+
 /// Writes the returning population of every wall link into its returning_slot, from the state after
 /// a step of parity LastOdd, one link per index. The table is sorted by direction, then cell, so
 /// that neighbouring indices touch neighbouring addresses of one slot array.
@@ -131,22 +154,9 @@ struct LinkPrepass {
 
   void operator()(Index m) const {
     const WallLink l = table[m];
-    const int d = l.d, mat = l.material;
-    const int db = (d & 1) ? d + 1 : d - 1;
-    const float cx = float(L::cx(d)), cy = float(L::cy(d)), cz = float(L::cz(d));
-    float q = mat == ground.material ? float(l.k) - ground.z : l.q;
-    q = q < 1e-3f ? 1e-3f : (q > 1.0f ? 1.0f : q);
-    const float cu = walls.c_dot_u(mat, cx, cy, cz, l.i + q * cx, l.j + q * cy, l.k + q * cz);
-    const float wall = 6.0f * L::w(d) * cu;
-    const float fd = f[post_slot_of<LastOdd>(N, l.n, l.ahead, d)];
-    float out = fd - wall;  // one-cell gap: half-way
-    if (!l.gap) {
-      const float fdb = f[post_slot_of<LastOdd>(N, l.n, l.behind, db)];
-      const float fb_d = f[post_slot_of<LastOdd>(N, l.behind, l.n, d)];  // f*_d(n − c_d)
-      const float kappa = (1.0f - 2.0f * q) / (1.0f + 2.0f * q);
-      out = fd + kappa * (fb_d - fdb) - (1.0f + kappa) * wall;
-    }
-    f[post_slot_of<!LastOdd>(N, l.n, l.ahead, d)] = out;  // returning_slot
+    const float q = l.material == ground.material ? float(l.k) - ground.z : l.q;
+    write_returning<L, LastOdd>(f, N, walls, l.n, l.ahead, l.behind, l.i, l.j, l.k, l.d, l.material, q,
+                                l.gap);
   }
 };
 
@@ -162,10 +172,12 @@ struct GroundLinkRow {
   std::int32_t j, k, d;
 };
 
-/// LinkPrepass for the ground's link rows, (i, r) the cell i of row r: the same formula, with q,
-/// κ and the slots' offsets the row's, so that the loop over i is contiguous and vectorizes. The
-/// table's pre-pass ran scalar over the links' records (40 bytes each) and cost 3–9 % of the
-/// aircraft frame's step at 128³ (docs/BENCHMARKS.md).
+/// LinkPrepass for the ground's link rows, (i, r) the cell i of row r: the same write_returning,
+/// with q and the offsets the row's, so that the loop over i reads no records and touches
+/// consecutive addresses. The table's pre-pass, over 40-byte records, cost 3–9 % of the aircraft
+/// frame's step at 128³; this one about two thirds of that (docs/BENCHMARKS.md). GCC 12 does not
+/// vectorize the loop (10 of its ~270 instructions use vector registers, 2026-12-20): the
+/// run-time branches on the row's direction and on the wall's motion stay in it.
 template <class L, bool LastOdd>
 struct GroundRowPrepass {
   float* f;
@@ -176,20 +188,9 @@ struct GroundRowPrepass {
 
   GYRO_INLINE void operator()(int i, int r, int) const {
     const GroundLinkRow row = rows[r];
-    const int d = row.d, mat = ground.material;
-    const int db = (d & 1) ? d + 1 : d - 1;
-    const float cx = float(L::cx(d)), cy = float(L::cy(d)), cz = float(L::cz(d));
-    float q = float(row.k) - ground.z;
-    q = q < 1e-3f ? 1e-3f : (q > 1.0f ? 1.0f : q);
-    const float kappa = (1.0f - 2.0f * q) / (1.0f + 2.0f * q);
     const Index n = row.n0 + i;
-    const float cu =
-        walls.c_dot_u(mat, cx, cy, cz, float(i) + q * cx, float(row.j) + q * cy, float(row.k) + q * cz);
-    const float wall = 6.0f * L::w(d) * cu;
-    const float fd = f[post_slot_of<LastOdd>(N, n, n + row.ahead, d)];
-    const float fdb = f[post_slot_of<LastOdd>(N, n, n + row.behind, db)];
-    const float fb_d = f[post_slot_of<LastOdd>(N, n + row.behind, n, d)];  // f*_d(n − c_d)
-    f[post_slot_of<!LastOdd>(N, n, n + row.ahead, d)] = fd + kappa * (fb_d - fdb) - (1.0f + kappa) * wall;
+    write_returning<L, LastOdd>(f, N, walls, n, n + row.ahead, n + row.behind, i, row.j, row.k, row.d,
+                                ground.material, float(row.k) - ground.z, false);
   }
 };
 

@@ -204,6 +204,7 @@ std::vector<GroundLinkRow> Solver<L, B>::take_ground_rows(std::vector<WallLink>&
   const int len = g.nx - 2;
   std::vector<GroundLinkRow> rows;
   if (ground_.material < 0 || len < 1) return rows;
+  // a link that continues first's row: same direction and row, the ground, no gap, the same offsets
   auto regular = [&](const WallLink& l, const WallLink& first) {
     return l.material == ground_.material && !l.gap && l.d == first.d && l.j == first.j && l.k == first.k &&
            l.ahead - l.n == first.ahead - first.n && l.behind - l.n == first.behind - first.n;
@@ -212,12 +213,13 @@ std::vector<GroundLinkRow> Solver<L, B>::take_ground_rows(std::vector<WallLink>&
   rest.reserve(table.size());
   for (std::size_t a = 0; a < table.size();) {
     const WallLink& first = table[a];
+    const bool starts = first.i == 1 && first.material == ground_.material && !first.gap;
     std::size_t b = a + 1;
-    if (first.i == 1 && first.material == ground_.material && !first.gap)
+    if (starts)
       while (b < table.size() && b - a < std::size_t(len) && table[b].i == first.i + int(b - a) &&
              regular(table[b], first))
         ++b;
-    if (first.i == 1 && first.material == ground_.material && !first.gap && b - a == std::size_t(len)) {
+    if (starts && b - a == std::size_t(len)) {
       rows.push_back({first.n - 1, first.ahead - first.n, first.behind - first.n, first.j, first.k, first.d});
     } else {
       rest.insert(rest.end(), table.begin() + std::ptrdiff_t(a), table.begin() + std::ptrdiff_t(b));

@@ -103,9 +103,9 @@ TEST(Ground, LinkRowsMatchTheLinkTable) {
     rho = 1.0 + 0.01 * std::sin(0.7 * i + 0.3 * k);
     u = {0.03 * std::cos(0.5 * j + 0.2 * k), 0.02 * std::sin(0.4 * i), 0.01 * std::cos(0.9 * i + 0.6 * j)};
   };
-  // a lid on top, so that no link reaches the ground through the periodic z wrap (the plane's q
-  // assumes its links come from above)
-  auto foot = [&](Solver<D3Q19>& s) {
+  // a foot on the ground, and a lid on top so that no link reaches the ground through the
+  // periodic z wrap (the plane's q assumes its links come from above)
+  auto bodies = [&](Solver<D3Q19>& s) {
     for (int k = 3; k < 5; ++k) s.set_solid(5, 2, k, 2);
     for (int j = 0; j < c.extent.ny; ++j)
       for (int i = 0; i < c.extent.nx; ++i) s.set_solid(i, j, c.extent.nz - 1, 3);
@@ -113,14 +113,14 @@ TEST(Ground, LinkRowsMatchTheLinkTable) {
   Solver<D3Q19> plane(c), voxels(c), still(c);
   plane.set_ground(z_g, u_g);
   still.set_ground(z_g, {0, 0, 0});
-  foot(plane);
-  foot(still);
+  bodies(plane);
+  bodies(still);
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < c.extent.ny; ++j)
       for (int i = 0; i < c.extent.nx; ++i) voxels.set_solid(i, j, k, 1);
   voxels.set_surface(1, [&](const std::array<double, 3>& x) { return x[2] < z_g; });
   voxels.set_wall_motion(1, u_g);
-  foot(voxels);
+  bodies(voxels);
   for (Solver<D3Q19>* s : {&plane, &voxels, &still}) {
     s->commit_geometry();
     s->initialize(start);
