@@ -184,6 +184,7 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
       const F fl = lean;  // thread-local copies, as in for_each_cell
       const G gl = full;
       const E el = ends;
+      constexpr int W = kHostVectorCells;
       // rows dealt out 16 at a time: whole blocks of the box (the ground's solid layers, which store
       // nothing) are cheaper than fluid, and one contiguous share per thread left one thread idle for
       // a sixth of the step in the aircraft-frame benchmark
@@ -196,8 +197,13 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
           if (r.skip) {
             el.before_last_block(j, k);
           } else if constexpr (Split) {
-            const int lo = r.lo < i0 ? i0 : (r.lo > i1 ? i1 : r.lo);
-            const int hi = r.hi < lo ? lo : (r.hi > i1 ? i1 : r.hi);
+            int lo = r.lo < i0 ? i0 : (r.lo > i1 ? i1 : r.lo);
+            int hi = r.hi < lo ? lo : (r.hi > i1 ? i1 : r.hi);
+            // the full stretches widened to whole blocks from the row's ends (full is right on every
+            // cell): a sponge's 3-cell stretch at each end took a block of its own beside the lean
+            // stretch's last, partly filled one, 17 blocks for a row of 126 cells instead of 16
+            const int wlo = i0 + (lo - i0 + W - 1) / W * W, whi = i1 - (i1 - hi + W - 1) / W * W;
+            if (lo < hi) lo = wlo < whi ? wlo : i1, hi = wlo < whi ? whi : i1;
             // the stretches in the row's order, [i0, lo) full, [lo, hi) lean, [hi, i1) full, so that
             // the row's accesses ascend (the hardware prefetcher streams them; docs/BENCHMARKS.md),
             // the hook before the last non-empty one's last block, and one copy of the full loop
@@ -228,7 +234,8 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
 /// For every row (j, k) of the box, even where its i range is empty: ends.begin(j, k), then the row's
 /// cells with ends.before_last_block(j, k) before the last block of them, then ends(j, k). The
 /// cells: none if begin's plan says skip (it has done the row); else `lean` on the plan's [lo, hi)
-/// and `full` on the rest of the row, as for_each_cell does. The plan is an optimisation only:
+/// (on the host only on its whole blocks counted from the row's ends) and `full` on the rest of the
+/// row, as for_each_cell does. The plan is an optimisation only:
 /// `full` must be right on every cell of the box (a device runs it on all of them, and must leave a
 /// skipped row as begin wrote it), and `lean` on the cells of [lo, hi). On the host in one pass,
 /// while the row's data are in cache (the ends of a row that wraps cannot join its vectorized loop,

@@ -141,11 +141,18 @@ TYPED_TEST(BackendTest, RowPlanSplitsEachRowBetweenTheLeanAndTheFullFunctor) {
       ++lean_rows;
       EXPECT_FALSE(TypeParam::on_device);
       EXPECT_EQ(lean, last - first + 1) << "one stretch, row " << j << " " << k;
-      EXPECT_EQ(first, PlanRows::lo(j, k));
-      EXPECT_EQ(last, PlanRows::hi(j, k) - 1);
+      // the host widens the plan's full stretches to whole blocks counted from the row's ends, so
+      // that they add no block to the row: the lean stretch keeps the plan's whole blocks only
+      constexpr int W = kHostVectorCells;
+      const int wlo = 1 + (PlanRows::lo(j, k) - 1 + W - 1) / W * W;
+      const int whi = 39 - (39 - PlanRows::hi(j, k) + W - 1) / W * W;
+      EXPECT_EQ(first, wlo) << "row " << j << " " << k;
+      EXPECT_EQ(last, whi - 1) << "row " << j << " " << k;
     }
   if (!TypeParam::on_device) {
-    EXPECT_EQ(lean_rows, 10);  // the 15 rows less the 5 skipped ones: every plan here has lo < hi
+    // the 15 rows less the 5 skipped ones, less row (3, 2), whose plan [18, 30) holds no whole
+    // block once its full stretches are widened: the full functor takes it whole
+    EXPECT_EQ(lean_rows, 9);
   }
 }
 
