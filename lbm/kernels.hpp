@@ -458,30 +458,38 @@ struct RowEndStep {
     end_cell(g.nx - 1, j, k, -wrap, -g.ox);
   }
 
-  /// Whether row (j, k) has a plain fluid x-end cell (one the vector of rows() stores): the rows
-  /// without one, the far field's, are finished right after their cells instead (delayed into a
-  /// batch, their open cells' writes made the aircraft frame's step 2–12 % slower in `gyrosim bench`).
+  /// Whether row (j, k) has its x ends done by rows(): a plain fluid end cell (one the vector of
+  /// rows() stores), or, off the open y and z faces, open end cells (the far field's x faces, whose
+  /// open cells rows() writes as one vector too). The rest, the rows of an open y or z face, are
+  /// finished right after their cells (their open end cells belong to the face first in face_of's
+  /// order, the y or z face, and their state to FacePrepass).
   bool batched(int j, int k) const {
     const Grid& g = bulk.g;
+    if (g.nx < 2) return false;
     const Flag a = bulk.flags[g.linear(0, j, k)], b = bulk.flags[g.linear(g.nx - 1, j, k)];
-    return g.nx >= 2 && (plain_end(a) || plain_end(b));
+    if (plain_end(a) || plain_end(b)) return true;
+    return row_face(j, k) < 0 && (flag_type(a) == kOpen || flag_type(b) == kOpen);
   }
   static bool plain_end(Flag fl) { return (fl & Flag(~(kSponge | kNearSolid | kEdge))) == 0; }
 
   /// The host's operator() for rows j … j + n − 1 of plane k (core::for_each_cell_with_row_ends):
-  /// each x end as one vector across the rows, then the open cells among them one by one. A scalar
-  /// fluid end cell cost about 15 vector cells' time (two a row were a quarter of the periodic step
-  /// at 128³; docs/BENCHMARKS.md). In the vector every end cell is loaded and collided, and those
-  /// that are not plain fluid (open, solid, forced) store back what they loaded, as in the bulk; the
-  /// open ones are written after it.
+  /// each x end as one vector across the rows, then its open cells as another (open_x_end; rows of
+  /// an open y or z face, whose open end cells are that face's, never come here). A scalar fluid end
+  /// cell cost about 15 vector cells' time (two a row were a quarter of the periodic step at 128³;
+  /// docs/BENCHMARKS.md). In the vector every end cell is loaded and collided, and those that are
+  /// not plain fluid (open, solid, forced) store back what they loaded, as in the bulk; the open ones
+  /// are written after it.
   /// Only rows where batched() is true come here, so nx ≥ 2.
   void rows(int j, int k, int n) const {
     const Grid& g = bulk.g;
     const Index wrap = Index(g.nx - 1) * g.ox;
     // an end where no cell of the rows would be stored (a far-field face's open cells) is not run
-    bool fluid[2] = {false, false};
+    bool fluid[2] = {false, false}, opened[2] = {false, false};
     for (int r = 0; r < n; ++r)
-      for (int e = 0; e < 2; ++e) fluid[e] |= plain_end(bulk.flags[g.linear(e ? g.nx - 1 : 0, j + r, k)]);
+      for (int e = 0; e < 2; ++e) {
+        const Flag fl = bulk.flags[g.linear(e ? g.nx - 1 : 0, j + r, k)];
+        fluid[e] |= plain_end(fl), opened[e] |= flag_type(fl) == kOpen;
+      }
     if (fluid[0]) {
 #pragma omp simd
       for (int r = 0; r < n; ++r) bulk.update(0, j + r, k, g.ox, wrap, kEdge);
@@ -490,9 +498,54 @@ struct RowEndStep {
 #pragma omp simd
       for (int r = 0; r < n; ++r) bulk.update(g.nx - 1, j + r, k, -wrap, -g.ox, kEdge);
     }
+    if (opened[0]) open_x_end(0, j, k, n, g.ox, wrap);
+    if (opened[1]) open_x_end(1, j, k, n, -wrap, -g.ox);
+  }
+
+  /// The open cells of x face `face` (x− 0, x+ 1) on rows j … j + n − 1 of plane k, none of them on
+  /// an open y or z face, as write_open writes them (open_cell_state, equilibrium, write_cell) with
+  /// the face's kind resolved once, as one vector across the rows; the other end cells (fluid,
+  /// solid) store back what their slots hold. The x neighbours are at n + xp and n + xm. Written one
+  /// by one right after each row (end_cell), the two open cells of every far-field row made the
+  /// x-faces-only frame at 64³ 1.10–1.15 times the forced periodic step; as vectors here 1.03–1.06
+  /// (docs/BENCHMARKS.md, 2026-12-20).
+  void open_x_end(int face, int j, int k, int n, Index xp, Index xm) const {
+    const Grid& g = bulk.g;
+    const Index N = g.slot;
+    const int i = face ? g.nx - 1 : 0;
+    // the face plane's index of cell (i, j + r, k) is j + r + ny k
+    const Index plane = open.offset[face] + j + Index(g.ny) * k;
+    const float* st = open.state + 4 * plane;
+    const float* pr = open.profile ? open.profile + 3 * plane : nullptr;
+    const int kind = open.kind[face];
+    const float take_rho = kind == int(FaceKind::Inflow) ? 1.0f : 0.0f;
+    const float take_u = kind == int(FaceKind::Outflow) ? 1.0f : 0.0f;
+    const float half = 0.5f / open.rho_inf;
+    const float fx = bulk.p.force[0] * half, fy = bulk.p.force[1] * half, fz = bulk.p.force[2] * half;
+    float* f = bulk.f;
+    const Flag* flags = bulk.flags;
+#pragma omp simd
     for (int r = 0; r < n; ++r) {
-      open_end(0, j + r, k);
-      open_end(g.nx - 1, j + r, k);
+      const Index c = g.linear(i, j + r, k);
+      const Neighbours<L> nb = row_neighbours<L>(g, j + r, k, xp, xm);
+      const float* s = st + 4 * r;
+      float ux = open.u_inf[0], uy = open.u_inf[1], uz = open.u_inf[2];
+      if (pr) ux += pr[3 * r], uy += pr[3 * r + 1], uz += pr[3 * r + 2];
+      const float rho = take_rho * s[0] + (1.0f - take_rho) * open.rho_inf;
+      ux = take_u * (s[1] + fx) + (1.0f - take_u) * ux;
+      uy = take_u * (s[2] + fy) + (1.0f - take_u) * uy;
+      uz = take_u * (s[3] + fz) + (1.0f - take_u) * uz;
+      float fs[L::Q];
+      equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
+      const unsigned keep = 0u - unsigned(flag_type(flags[c]) == kOpen);
+      f[c] = select_bits(keep, fs[0], f[c]);
+      GYRO_UNROLL
+      for (int q = 1; q < L::Q; q += 2) {
+        float& to_nb = f[nb_slot<Odd>(q) * N + nb.of(c, q)];
+        float& to_own = f[own_slot<Odd>(q) * N + c];
+        to_nb = select_bits(keep, fs[q], to_nb);
+        to_own = select_bits(keep, fs[q + 1], to_own);
+      }
     }
   }
 
@@ -504,11 +557,6 @@ struct RowEndStep {
     }
     if (flag_type(fl) == kSolid) return;
     bulk.update(i, j, k, xp, xm, kEdge);
-  }
-
-  /// An open end cell writes its face's equilibrium; any other cell is left alone.
-  void open_end(int i, int j, int k) const {
-    if (flag_type(bulk.flags[bulk.g.linear(i, j, k)]) == kOpen) write_open(i, j, k);
   }
 
   /// Open cell (i, j, k) takes its face's equilibrium.
