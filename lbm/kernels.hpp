@@ -390,43 +390,57 @@ struct RowEndStep {
   template <bool Mixed>
   void open_row(int face, int j, int k) const {
     const Grid& g = bulk.g;
-    const Index N = g.slot;
     const Neighbours<L> nb = row_neighbours<L>(g, j, k, g.ox, -g.ox);
     // the face plane's index of cell (i, j, k) is i + row
     const Index row = open.offset[face] + (face < 4 ? Index(g.nx) * k : Index(g.nx) * j);
     const float* st = open.state + 4 * row;
     const float* pr = open.profile ? open.profile + 3 * row : nullptr;
-    const int kind = open.kind[face];
-    // Inflow: ρ from the face state, u = u∞ (+ profile); Outflow: ρ∞, u from the state (+ F/2ρ∞);
-    // Equilibrium: ρ∞, u∞ (+ profile)
-    const float take_rho = kind == int(FaceKind::Inflow) ? 1.0f : 0.0f;
-    const float take_u = kind == int(FaceKind::Outflow) ? 1.0f : 0.0f;
-    const float half = 0.5f / open.rho_inf;
-    const float fx = bulk.p.force[0] * half, fy = bulk.p.force[1] * half, fz = bulk.p.force[2] * half;
-    float* f = bulk.f;
-    const Flag* flags = bulk.flags;
+    const OpenTerms t = open_terms(face);
     const Index base = g.linear(0, j, k);
 #pragma omp simd
     for (int i = 1; i < g.nx - 1; ++i) {
       const Index n = base + i;
-      const float* s = st + 4 * i;
-      float ux = open.u_inf[0], uy = open.u_inf[1], uz = open.u_inf[2];
-      if (pr) ux += pr[3 * i], uy += pr[3 * i + 1], uz += pr[3 * i + 2];
-      const float rho = take_rho * s[0] + (1.0f - take_rho) * open.rho_inf;
-      ux = take_u * (s[1] + fx) + (1.0f - take_u) * ux;
-      uy = take_u * (s[2] + fy) + (1.0f - take_u) * uy;
-      uz = take_u * (s[3] + fz) + (1.0f - take_u) * uz;
-      float fs[L::Q];
-      equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
-      const unsigned keep = 0u - unsigned(!Mixed || flag_type(flags[n]) == kOpen);
-      f[n] = select_bits(keep, fs[0], f[n]);
-      GYRO_UNROLL
-      for (int q = 1; q < L::Q; q += 2) {
-        float& to_nb = f[nb_slot<Odd>(q) * N + nb.of(n, q)];
-        float& to_own = f[own_slot<Odd>(q) * N + n];
-        to_nb = select_bits(keep, fs[q], to_nb);
-        to_own = select_bits(keep, fs[q + 1], to_own);
-      }
+      put_open(n, nb, st + 4 * i, pr, i, t, 0u - unsigned(!Mixed || flag_type(bulk.flags[n]) == kOpen));
+    }
+  }
+
+  /// What an open cell of face `face` takes from its face state, resolved once per face: Inflow ρ
+  /// from the state and u = u∞ (+ profile); Outflow ρ∞ and u from the state (+ F/2ρ∞); Equilibrium
+  /// ρ∞, u∞ (+ profile). As factors 0 or 1, so that the loops that use them (put_open) vectorize.
+  struct OpenTerms {
+    float take_rho, take_u, fx, fy, fz;
+  };
+  OpenTerms open_terms(int face) const {
+    const int kind = open.kind[face];
+    const float half = 0.5f / open.rho_inf;
+    return {kind == int(FaceKind::Inflow) ? 1.0f : 0.0f, kind == int(FaceKind::Outflow) ? 1.0f : 0.0f,
+            bulk.p.force[0] * half, bulk.p.force[1] * half, bulk.p.force[2] * half};
+  }
+
+  /// Open cell n, its neighbours nb, its face state s (4 floats) and its profile pr[3m …] (pr null:
+  /// none; the loop's index m, not a pointer of its own, so that the test on pr stays invariant):
+  /// its face's equilibrium written as write_cell writes it where `keep` is all ones; elsewhere its
+  /// slots keep what they hold (the stores stay unconditional: GCC 12 does not vectorize
+  /// conditional ones, see BulkStep::update).
+  GYRO_INLINE void put_open(Index n, const Neighbours<L>& nb, const float* s, const float* pr, int m,
+                            const OpenTerms& t, unsigned keep) const {
+    const Index N = bulk.g.slot;
+    float* f = bulk.f;
+    float ux = open.u_inf[0], uy = open.u_inf[1], uz = open.u_inf[2];
+    if (pr) ux += pr[3 * m], uy += pr[3 * m + 1], uz += pr[3 * m + 2];
+    const float rho = t.take_rho * s[0] + (1.0f - t.take_rho) * open.rho_inf;
+    ux = t.take_u * (s[1] + t.fx) + (1.0f - t.take_u) * ux;
+    uy = t.take_u * (s[2] + t.fy) + (1.0f - t.take_u) * uy;
+    uz = t.take_u * (s[3] + t.fz) + (1.0f - t.take_u) * uz;
+    float fs[L::Q];
+    equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
+    f[n] = select_bits(keep, fs[0], f[n]);
+    GYRO_UNROLL
+    for (int q = 1; q < L::Q; q += 2) {
+      float& to_nb = f[nb_slot<Odd>(q) * N + nb.of(n, q)];
+      float& to_own = f[own_slot<Odd>(q) * N + n];
+      to_nb = select_bits(keep, fs[q], to_nb);
+      to_own = select_bits(keep, fs[q + 1], to_own);
     }
   }
 
@@ -511,41 +525,17 @@ struct RowEndStep {
   /// (docs/BENCHMARKS.md, 2026-12-20).
   void open_x_end(int face, int j, int k, int n, Index xp, Index xm) const {
     const Grid& g = bulk.g;
-    const Index N = g.slot;
     const int i = face ? g.nx - 1 : 0;
     // the face plane's index of cell (i, j + r, k) is j + r + ny k
     const Index plane = open.offset[face] + j + Index(g.ny) * k;
     const float* st = open.state + 4 * plane;
     const float* pr = open.profile ? open.profile + 3 * plane : nullptr;
-    const int kind = open.kind[face];
-    const float take_rho = kind == int(FaceKind::Inflow) ? 1.0f : 0.0f;
-    const float take_u = kind == int(FaceKind::Outflow) ? 1.0f : 0.0f;
-    const float half = 0.5f / open.rho_inf;
-    const float fx = bulk.p.force[0] * half, fy = bulk.p.force[1] * half, fz = bulk.p.force[2] * half;
-    float* f = bulk.f;
-    const Flag* flags = bulk.flags;
+    const OpenTerms t = open_terms(face);
 #pragma omp simd
     for (int r = 0; r < n; ++r) {
       const Index c = g.linear(i, j + r, k);
-      const Neighbours<L> nb = row_neighbours<L>(g, j + r, k, xp, xm);
-      const float* s = st + 4 * r;
-      float ux = open.u_inf[0], uy = open.u_inf[1], uz = open.u_inf[2];
-      if (pr) ux += pr[3 * r], uy += pr[3 * r + 1], uz += pr[3 * r + 2];
-      const float rho = take_rho * s[0] + (1.0f - take_rho) * open.rho_inf;
-      ux = take_u * (s[1] + fx) + (1.0f - take_u) * ux;
-      uy = take_u * (s[2] + fy) + (1.0f - take_u) * uy;
-      uz = take_u * (s[3] + fz) + (1.0f - take_u) * uz;
-      float fs[L::Q];
-      equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
-      const unsigned keep = 0u - unsigned(flag_type(flags[c]) == kOpen);
-      f[c] = select_bits(keep, fs[0], f[c]);
-      GYRO_UNROLL
-      for (int q = 1; q < L::Q; q += 2) {
-        float& to_nb = f[nb_slot<Odd>(q) * N + nb.of(c, q)];
-        float& to_own = f[own_slot<Odd>(q) * N + c];
-        to_nb = select_bits(keep, fs[q], to_nb);
-        to_own = select_bits(keep, fs[q + 1], to_own);
-      }
+      put_open(c, row_neighbours<L>(g, j + r, k, xp, xm), st + 4 * r, pr, r, t,
+               0u - unsigned(flag_type(bulk.flags[c]) == kOpen));
     }
   }
 
