@@ -239,6 +239,9 @@ class Solver {
   std::array<std::function<bool(const std::array<double, 3>&)>, kMaxMaterials> surfaces_{};
   GroundPlane ground_;
   int ground_layers_ = 0;
+  // a fluid cell whose link up into the ground crosses a periodic z axis (−1: none); step() refuses
+  // to run with one, since the ground's wall fraction k − z_g assumes links from above
+  Index ground_wrap_cell_ = -1;
   GroundMassBudget ground_mass_;
   std::vector<Index> forced_host_;
   std::vector<float> forced_values_host_;

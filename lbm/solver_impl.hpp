@@ -154,6 +154,7 @@ void Solver<L, B>::compute_link_fractions(const std::vector<Index>& near) {
   const Grid& g = grid_;
   std::vector<float> q(near.size() * L::Q, 0.5f);
   std::vector<WallLink> table;
+  ground_wrap_cell_ = -1;
   for (std::size_t m = 0; m < near.size(); ++m) {
     int i, j, k;
     g.coords(near[m], i, j, k);
@@ -161,6 +162,12 @@ void Solver<L, B>::compute_link_fractions(const std::vector<Index>& near) {
       const Index ahead = g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d));
       const Flag fb = flags_host_[std::size_t(ahead)];
       if (flag_type(fb) != kSolid) continue;
+      // the ground fills the bottom layers, so a link up into it crosses the z axis's wrap; from a
+      // fluid cell (a periodic z axis) its wall fraction k − z_g would be wrong. An open top face's
+      // cells take their equilibrium whatever such a link returns
+      if (flag_material(fb) == ground_.material && L::cz(d) > 0 &&
+          flag_type(flags_host_[std::size_t(near[m])]) != kOpen && ground_wrap_cell_ < 0)
+        ground_wrap_cell_ = near[m];
       const Index behind = g.neighbour(i, j, k, -L::cx(d), -L::cy(d), -L::cz(d));
       const int gap = flag_type(flags_host_[std::size_t(behind)]) == kSolid;
       table.push_back(
@@ -687,6 +694,14 @@ template <class L, class B>
 void Solver<L, B>::step() {
   if (!geometry_committed_) commit_geometry();
   refresh_links();  // before the face pre-pass too: it reads the cells next to the faces
+  if (ground_wrap_cell_ >= 0) {
+    int i, j, k;
+    grid_.coords(ground_wrap_cell_, i, j, k);
+    throw ConfigError(
+        fmt("solver: fluid cell ({}, {}, {}) reaches the ground through the periodic z axis; "
+            "make the z+ face open or close it with a solid layer",
+            i, j, k));
+  }
   const bool odd = (steps_ % 2) == 1;
   const CollisionParams p = collision_params();
   const OpenFaces open = open_faces();

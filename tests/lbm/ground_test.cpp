@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "lbm/solver.hpp"
 
@@ -76,13 +77,39 @@ TEST(Ground, RestingFluidLeavesNoGaugeLoad) {
   c.extent = {6, 6, 10};
   Solver<D3Q19> s(c);
   s.set_ground(1.3, {0, 0, 0});
-  s.set_solid(0, 0, 9, 0);
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 6; ++i) s.set_solid(i, j, 9, 2);  // a lid: z is periodic (see the next test)
   s.commit_geometry();
   s.run(20);
   const auto loads = s.ground_loads();
   ASSERT_EQ(loads.pressure.size(), 36u);
   for (float p : loads.pressure) EXPECT_NEAR(p, 0.0f, 1e-6f);
   EXPECT_NEAR(loads.force[2], 0.0, 1e-5);
+}
+
+// The ground's wall fraction k − z_g assumes its links come from above. With a periodic z axis and
+// nothing on top, the top layer's upward links wrap into the ground: the solver refuses that, naming
+// the cell, instead of running with q clamped to 1 there. A solid lid on top is accepted.
+TEST(Ground, LinksIntoTheGroundThroughAPeriodicZAxisAreRefused) {
+  SolverConfig c;
+  c.extent = {4, 4, 8};
+  Solver<D3Q19> periodic(c);
+  try {
+    periodic.set_ground(1.3, {0, 0, 0});
+    periodic.commit_geometry();
+    periodic.run(1);
+    FAIL() << "no error for links into the ground through the z wrap";
+  } catch (const core::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(", 7) reaches the ground through the periodic z axis"),
+              std::string::npos)
+        << e.what();
+  }
+  Solver<D3Q19> lid(c);
+  lid.set_ground(1.3, {0, 0, 0});
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) lid.set_solid(i, j, 7, 2);
+  lid.commit_geometry();
+  EXPECT_NO_THROW(lid.run(1));
 }
 
 // The ground's links that fill whole rows are updated by rows (GroundRowPrepass), the rest from the
