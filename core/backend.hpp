@@ -78,14 +78,6 @@ void for_each_cell(B, Box3 b, F f) {
   }
 }
 
-/// What the row-end functor's begin(j, k) tells for_each_cell_with_row_ends about row (j, k): skip
-/// its cells (begin has done them), or run the lean functor on [lo, hi) and the full one on the rest
-/// of the row's i range.
-struct RowPlan {
-  bool skip = false;
-  int lo = 0, hi = 0;
-};
-
 /// Cells per vector of the host's row loops: 8 floats fill an AVX2 register, what GCC 12 picks for
 /// the bulk step with -march=native on AVX2 and AVX-512 machines (it prefers 256-bit vectors); on a
 /// narrower ISA a block is two vectors or more and stays right, only a little less tight.
@@ -118,53 +110,37 @@ struct RowBatch {
   }
 };
 
-/// Runs the row-end functor's before_last_block(j, k) where `on` (the row's last stretch), nothing
-/// elsewhere; one type for every stretch, so that a stretch's loop is compiled once.
-template <class E>
-struct LastBlockHook {
-  const E* ends;
-  int j, k;
-  bool on;
-  GYRO_INLINE void operator()() const {
-    if (on) ends->before_last_block(j, k);
-  }
-};
-
-/// Host: cells [lo, hi) of row (j, k) in whole vectors of kHostVectorCells cells: the whole blocks
-/// before the last one as one loop, then `before_last()`, then the last block, which ends at hi (or
-/// starts at a0 where the stretch is shorter than a block), run as one vector by `f.masked(i, j, k,
-/// on)` with only the cells not yet done switched on (all W of them where the stretch is a whole
-/// number of blocks). A cell switched off must leave memory as it found it (an esoteric-pull cell
-/// stores back what it loaded), and f must be right on every cell of [a0, a1), the box's i range:
-/// the last block reaches back into it. Without the masked block the loop's remainder, up to 7
-/// cells of every row (and all of a sponge's 3-cell stretches), ran GCC's scalar copy of the loop at
-/// about a vector's cost per cell (docs/BENCHMARKS.md, "The flag word, the slot pad, whole vectors").
-/// A box narrower than a block takes the plain loop, after before_last(). An empty stretch only
-/// calls before_last().
+/// Host: cells [i0, i1) of row (j, k) in whole vectors of kHostVectorCells cells: the whole blocks
+/// before the last one as one loop, then `before_last()`, then the last block [i1 − W, i1), run as
+/// one vector by `f.masked(i, j, k, on)` with only the cells not yet done switched on (all W of them
+/// where the row is a whole number of blocks). A cell switched off must leave memory as it found it
+/// (an esoteric-pull cell stores back what it loaded). Without the masked block the loop's
+/// remainder, up to 7 cells of every row, ran GCC's scalar copy of the loop at about a vector's cost
+/// per cell (docs/BENCHMARKS.md, "The flag word, the slot pad, whole vectors"). A row shorter than a
+/// block takes the plain loop, after before_last().
 template <class F, class H>
-GYRO_INLINE void row_in_blocks(const F& f, int lo, int hi, int a0, int a1, int j, int k,
-                               const H& before_last) {
+GYRO_INLINE void row_in_blocks(const F& f, int i0, int i1, int j, int k, const H& before_last) {
   constexpr int W = kHostVectorCells;
-  if (a1 - a0 < W || hi <= lo) {
+  if (i1 - i0 < W) {
     before_last();
 #pragma omp simd
-    for (int i = lo; i < hi; ++i) f(i, j, k);
+    for (int i = i0; i < i1; ++i) f(i, j, k);
     return;
   }
   // the last block's first cell not yet done: 1 to W cells are left for it
-  const int v = lo + (hi - lo - 1) / W * W;
+  const int v = i0 + (i1 - i0 - 1) / W * W;
   // its count a multiple of W: GCC's remainder code never runs
 #pragma omp simd
-  for (int i = lo; i < v; ++i) f(i, j, k);
+  for (int i = i0; i < v; ++i) f(i, j, k);
   before_last();
-  const int base = hi - W < a0 ? a0 : hi - W;
+  const int base = i1 - W;
   // `&`, not `&&`: the short circuit is control flow, which keeps GCC from vectorizing the loop
 #pragma omp simd
-  for (int b = 0; b < W; ++b) f.masked(base + b, j, k, (base + b >= v) & (base + b < hi));
+  for (int b = 0; b < W; ++b) f.masked(base + b, j, k, base + b >= v);
 }
 
-template <bool Split, class B, class F, class G, class E>
-void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
+template <class B, class F, class E>
+void row_ends_pass(B, Box3 b, F f, E ends) {
   const int i0 = b.lo[0], i1 = b.hi[0], j0 = b.lo[1], j1 = b.hi[1], k0 = b.lo[2], k1 = b.hi[2];
   if (j1 <= j0 || k1 <= k0) return;
   if constexpr (B::on_device) {
@@ -174,17 +150,15 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
         (void)ends.begin(j, k);
         ends.before_last_block(j, k);
       }
-    for_each_cell(B{}, b, full);
+    for_each_cell(B{}, b, f);
 #pragma omp target teams distribute parallel for collapse(2)
     for (int k = k0; k < k1; ++k)
       for (int j = j0; j < j1; ++j) ends(j, k);
   } else {
 #pragma omp parallel
     {
-      const F fl = lean;  // thread-local copies, as in for_each_cell
-      const G gl = full;
+      const F fl = f;  // thread-local copies, as in for_each_cell
       const E el = ends;
-      constexpr int W = kHostVectorCells;
       // rows dealt out 16 at a time: whole blocks of the box (the ground's solid layers, which store
       // nothing) are cheaper than fluid, and one contiguous share per thread left one thread idle for
       // a sixth of the step in the aircraft-frame benchmark
@@ -193,29 +167,10 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
 #pragma omp for collapse(2) schedule(static, 16) nowait
       for (int k = k0; k < k1; ++k)
         for (int j = j0; j < j1; ++j) {
-          const RowPlan r = el.begin(j, k);
-          if (r.skip) {
+          if (el.begin(j, k)) {
             el.before_last_block(j, k);
-          } else if constexpr (Split) {
-            int lo = r.lo < i0 ? i0 : (r.lo > i1 ? i1 : r.lo);
-            int hi = r.hi < lo ? lo : (r.hi > i1 ? i1 : r.hi);
-            // the full stretches widened to whole blocks from the row's ends (full is right on every
-            // cell): a sponge's 3-cell stretch at each end took a block of its own beside the lean
-            // stretch's last, partly filled one, 17 blocks for a row of 126 cells instead of 16
-            const int wlo = i0 + (lo - i0 + W - 1) / W * W, whi = i1 - (i1 - hi + W - 1) / W * W;
-            if (lo < hi) lo = wlo < whi ? wlo : i1, hi = wlo < whi ? whi : i1;
-            // the stretches in the row's order, [i0, lo) full, [lo, hi) lean, [hi, i1) full, so that
-            // the row's accesses ascend (the hardware prefetcher streams them; docs/BENCHMARKS.md),
-            // the hook before the last non-empty one's last block, and one copy of the full loop
-            const bool c_last = hi < i1, b_last = !c_last && lo < hi;
-#pragma GCC unroll 1
-            for (int s = 0; s < 2; ++s) {
-              if (s == 1) row_in_blocks(fl, lo, hi, i0, i1, j, k, LastBlockHook<E>{&el, j, k, b_last});
-              const bool last = s == 1 ? c_last : !c_last && !b_last;
-              row_in_blocks(gl, s ? hi : i0, s ? i1 : lo, i0, i1, j, k, LastBlockHook<E>{&el, j, k, last});
-            }
           } else {
-            row_in_blocks(fl, i0, i1, i0, i1, j, k, LastBlockHook<E>{&el, j, k, true});
+            row_in_blocks(fl, i0, i1, j, k, [&el, j, k] { el.before_last_block(j, k); });
           }
           if constexpr (HasRowBatch<E>) {
             if (el.batched(j, k)) {
@@ -232,33 +187,29 @@ void row_ends_pass(B, Box3 b, F lean, G full, E ends) {
 }  // namespace detail
 
 /// For every row (j, k) of the box, even where its i range is empty: ends.begin(j, k), then the row's
-/// cells with ends.before_last_block(j, k) before the last block of them, then ends(j, k). The
-/// cells: none if begin's plan says skip (it has done the row); else `lean` on the plan's [lo, hi)
-/// (on the host only on its whole blocks counted from the row's ends) and `full` on the rest of the
-/// row, as for_each_cell does. The plan is an optimisation only:
-/// `full` must be right on every cell of the box (a device runs it on all of them, and must leave a
-/// skipped row as begin wrote it), and `lean` on the cells of [lo, hi). On the host in one pass,
-/// while the row's data are in cache (the ends of a row that wraps cannot join its vectorized loop,
-/// and a pass of their own would miss the cache on every one of their strided accesses), in
-/// ascending i and in whole vectors: both functors also take `masked(i, j, k, on)`, which is the
-/// call itself where on and must leave memory untouched where not, on any cell of the box (see
-/// row_in_blocks). before_last_block runs when the row's last cell (i1 − 1) is not yet done, and on
-/// the host when every cell below i1 − W is (W = kHostVectorCells): what a row-end functor reads of
-/// the cells at the row's far end before they change, it reads there, and the row's accesses stay
-/// in ascending order. An `ends` with rows(j, k, n) and batched(j, k) (detail::HasRowBatch) has its
-/// batched rows finished on the host up to kHostVectorCells at a time, consecutive rows of one
-/// plane, after all their cells and while they are still in L2: it can vectorize across them what
-/// it cannot along a row (the periodic x-end cells: one vector for 8 rows took the periodic step at
-/// 128³ from 1.0 to 0.86 of its time, docs/BENCHMARKS.md). On a device as three kernels: begin and
-/// before_last_block, the cells, ends.
-template <class B, class F, class G, class E>
-void for_each_cell_with_row_ends(B, Box3 b, F lean, G full, E ends) {
-  detail::row_ends_pass<true>(B{}, b, lean, full, ends);
-}
-/// The same with one functor for every cell (the plan's range is not read).
+/// cells by f, with ends.before_last_block(j, k) before the last block of them, then ends(j, k).
+/// begin returns true where it has done the row itself: the host then runs none of its cells, while a
+/// device runs f on every cell of the box, so f must leave such a row as begin wrote it (skipping is
+/// an optimisation only). On the host in one pass, while the row's data are in cache (the ends of a
+/// row that wraps cannot join its vectorized loop, and a pass of their own would miss the cache on
+/// every one of their strided accesses), in ascending i and in whole vectors: f also takes
+/// `masked(i, j, k, on)`, which is the call itself where on and must leave memory untouched where
+/// not, on any cell of the box (see row_in_blocks). before_last_block runs when the row's last cell
+/// (i1 − 1) is not yet done, and on the host when every cell below i1 − W is (W =
+/// kHostVectorCells): what a row-end functor reads of the cells at the row's far end before they
+/// change, it reads there, and the row's accesses stay in ascending order. An `ends` with rows(j, k,
+/// n) and batched(j, k) (detail::HasRowBatch) has its batched rows finished on the host up to
+/// kHostVectorCells at a time, consecutive rows of one plane, after all their cells and while they
+/// are still in L2: it can vectorize across them what it cannot along a row (the periodic x-end
+/// cells: one vector for 8 rows took the periodic step at 128³ from 1.0 to 0.86 of its time,
+/// docs/BENCHMARKS.md). On a device as three kernels: begin and before_last_block, the cells, ends.
+///
+/// Until 2026-12-20 begin could also hand a stretch of the row to a second, leaner functor (the
+/// cells off the sponge layer); measured slower than one functor on the whole row (docs/BENCHMARKS.md,
+/// "The sponged variant on whole rows"), it was removed.
 template <class B, class F, class E>
 void for_each_cell_with_row_ends(B, Box3 b, F f, E ends) {
-  detail::row_ends_pass<false>(B{}, b, f, f, ends);
+  detail::row_ends_pass(B{}, b, f, ends);
 }
 
 template <class B, class F>

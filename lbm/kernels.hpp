@@ -249,10 +249,12 @@ GYRO_INLINE void load_cell(const float* f, Index N, Index n, Neighbours<L> nb, f
 /// Force with Sponged, the one the flights take on the cells near their far-field faces: cells whose
 /// only flag is the sponge bit are relaxed here after the collision, as SpecialStep relaxes them
 /// (same rate, same target), branch-free, sigma = 0 outside the layer; Keep picks the sponge's
-/// momentum-keeping target (Sponge::relax). Sponged runs only on the stretches of each row that
-/// hold sponge cells (RowEndStep::begin's plan): on every cell, with a zero rate off the layer, it
-/// made the forced step 1.21–1.25× the lean one instead of 1.08–1.11× (128³ D3Q19 TRT, 2 threads,
-/// 2026-12-17).
+/// momentum-keeping target (Sponge::relax). Sponged runs on every cell of a case with a sponge.
+/// From 2026-12-18 to 2026-12-20 it ran only on the stretches of each row that hold sponge cells and
+/// the Force variant on the rest of the row: that was cheaper on a quiet Intel machine, but on the
+/// AMD machines since, the split rows made the aircraft frame's step 3–19 % slower than whole rows
+/// on this variant (docs/BENCHMARKS.md, "The sponged variant on whole rows"), and compiled a second
+/// loop body into every sponged kernel.
 template <class L, class Op, bool Les, bool Odd, bool Force, bool Sponged = false, bool Keep = false>
 struct BulkStep {
   float* f;
@@ -343,9 +345,6 @@ struct RowEndStep {
   OpenFaces open;
   const std::uint8_t* row_types;  // per row (j + ny k): bit t set if a cell between its x ends has type t
   int x_state = 0;  // bit f (x− 0, x+ 1): the face state of x face f is found here, not by FacePrepass
-  // per row, the cells [lo, hi) between its x ends without the sponge bit (2 ints a row); the plan
-  // gives them to the bulk variant without the sponge. Null when the bulk has one variant only
-  const int* lean_span = nullptr;
 
   /// Before the row's bulk loop, while the cell one in from the x− end still holds its pre-step
   /// populations (no other cell touches them in esoteric pull): the state the x− face's open cells
@@ -353,8 +352,8 @@ struct RowEndStep {
   /// A row of an open y or z face instead has its cells (all open or solid between the x ends,
   /// commit_geometry makes them so) written here by open_row; true then, and the row's bulk loop is
   /// skipped. So is a row solid between its x ends (the ground's layers): the bulk would store back
-  /// every population it loads there.
-  core::RowPlan begin(int j, int k) const {
+  /// every population it loads there. Returns whether the row's bulk loop is skipped.
+  bool begin(int j, int k) const {
     const Index row = j + Index(bulk.g.ny) * k;
     const unsigned types = row_types[row];
     const int face = row_face(j, k);
@@ -364,12 +363,10 @@ struct RowEndStep {
       } else if (types != 1u << kSolid) {
         open_row<true>(face, j, k);
       }
-      return {true, 0, 0};
+      return true;
     }
     x_face_state(0, j, k);
-    if (types == 1u << kSolid) return {true, 0, 0};
-    if (lean_span) return {false, lean_span[2 * row], lean_span[2 * row + 1]};
-    return {false, 1, bulk.g.nx - 1};
+    return types == 1u << kSolid;
   }
 
   /// The open y or z face the row (j, k) lies on, first in face_of's order, or −1.

@@ -224,7 +224,6 @@ class Solver {
   core::Buffer<Flag, B> flags_;
   std::vector<Flag> flags_host_;
   core::Buffer<std::uint8_t, B> row_types_;  // bit t: row (j, k) has a cell of type t between its x ends
-  core::Buffer<int, B> lean_spans_;  // per row, [lo, hi): its cells between the x ends without the sponge bit
   core::Buffer<Index, B> special_;
   Index special_count_ = 0;
   core::Buffer<Index, B> near_solid_;

@@ -321,24 +321,6 @@ void Solver<L, B>::commit_geometry() {
         types[std::size_t(j + g.ny * k)] |= 1u << flag_type(flags_host_[std::size_t(g.linear(i, j, k))]);
   row_types_ = core::Buffer<std::uint8_t, B>(Index(types.size()));
   row_types_.copy_from_host(types.data(), Index(types.size()));
-  // per row, the cells [lo, hi) between the x ends without the sponge bit: the sponge layers are
-  // slabs, so a row's sponge cells are a stretch at each end (or the whole row); should one lie
-  // inside all the same, the row gets the sponged bulk variant throughout (lo = hi)
-  std::vector<int> spans(2 * std::size_t(g.ny) * g.nz);
-  auto sponged = [&](int i, int j, int k) {
-    return (flags_host_[std::size_t(g.linear(i, j, k))] & kSponge) != 0;
-  };
-  for (int k = 0; k < g.nz; ++k)
-    for (int j = 0; j < g.ny; ++j) {
-      int lo = 1, hi = g.nx - 1;
-      while (lo < hi && sponged(lo, j, k)) ++lo;
-      while (hi > lo && sponged(hi - 1, j, k)) --hi;
-      for (int i = lo; i < hi; ++i)
-        if (sponged(i, j, k)) lo = hi = 1;
-      spans[2 * std::size_t(j + g.ny * k)] = lo, spans[2 * std::size_t(j + g.ny * k) + 1] = hi;
-    }
-  lean_spans_ = core::Buffer<int, B>(Index(spans.size()));
-  lean_spans_.copy_from_host(spans.data(), Index(spans.size()));
   special_count_ = Index(special.size());
   special_ = core::Buffer<Index, B>(special_count_);
   special_.copy_from_host(special.data(), special_count_);
@@ -736,20 +718,18 @@ void Solver<L, B>::step() {
   const bool has_force = p.force[0] != 0.0f || p.force[1] != 0.0f || p.force[2] != 0.0f;
   const int x_rows = x_face_state_by_rows();
   const std::uint8_t* row_types = row_types_.data();
-  const int* spans = lean_spans_.data();
   dispatch(odd, [&]<class Op, bool Les, bool Odd>() {
     t0 = now();
     // every row, without its two end cells (they wrap in x: the row-end kernel does them)
     const core::Box3 box{{g.nx > 1 ? 1 : 0, 0, 0}, {g.nx > 1 ? g.nx - 1 : 1, g.ny, g.nz}};
     if (cfg_.sponge_cells > 0) {
-      // the sponge cells' stretches of each row by the sponged variant, the rest by the forced one
-      // (with no force its terms add zero)
-      const BulkStep<L, Op, Les, Odd, true> lean{f, flags, g, p, {}};
+      // the sponged variant on every cell, its rate zero off the layer (and its force terms zero
+      // with no force). Splitting each row between it and a lean variant on the cells off the layer
+      // measured slower (docs/BENCHMARKS.md, "The sponged variant on whole rows")
       with_flag(cfg_.sponge_keeps_momentum, [&]<bool Keep>() {
-        const BulkStep<L, Op, Les, Odd, true, true, Keep> full{f, flags, g, p, sp};
+        const BulkStep<L, Op, Les, Odd, true, true, Keep> bulk{f, flags, g, p, sp};
         core::for_each_cell_with_row_ends(
-            backend, box, lean, full,
-            RowEndStep<L, Op, Les, Odd, true, true, Keep>{full, open, row_types, x_rows, spans});
+            backend, box, bulk, RowEndStep<L, Op, Les, Odd, true, true, Keep>{bulk, open, row_types, x_rows});
       });
     } else if (has_force) {
       const BulkStep<L, Op, Les, Odd, true> bulk{f, flags, g, p, {}};

@@ -18,32 +18,30 @@ struct CountCells {
     hits[e.linear(i, j, k)] += 1;
   }
 };
-// adds `by` to the cell's count: the lean functor 1, the full one 10
+// adds 1 to the cell's count
 struct MarkCells {
   int* hits;
   Extent3 e;
-  int by;
   void operator()(int i, int j, int k) const {
 #pragma omp atomic
-    hits[e.linear(i, j, k)] += by;
+    hits[e.linear(i, j, k)] += 1;
   }
   // the host's row blocks: a lane switched off counts 1000, so that the test sees where they reach
   void masked(int i, int j, int k, bool on) const {
 #pragma omp atomic
-    hits[e.linear(i, j, k)] += on ? by : 1000;
+    hits[e.linear(i, j, k)] += on ? 1 : 1000;
   }
 };
-// row (j, k) of a box [1, nx − 1) in x: skipped where j + k is a multiple of 3, else lean on [lo, hi)
-// below; each row's end hook counts 100 on its cell i = 0 (outside the box), and its
-// before_last_block hook counts on cell nx − 1 (outside the box too) what it finds done in the row:
-// 1 if the last cell of the box is not, 2 more if the cell W below it is (each thread does whole rows,
-// so the row's cells are not written while it reads them)
-struct PlanRows {
+// row (j, k) of a box [1, nx − 1) in x: begin says it did the row where j + k is a multiple of 3;
+// each row's end hook counts 100 on its cell i = 0 (outside the box), and its before_last_block
+// hook counts on cell nx − 1 (outside the box too) what it finds done in the row: 1 if the last cell
+// of the box is not, 2 more if the cell W below it is (each thread does whole rows, so the row's
+// cells are not written while it reads them)
+struct SkipRows {
   int* hits;
   Extent3 e;
-  static int lo(int j, int k) { return 1 + 5 * j + k; }
-  static int hi(int j, int k) { return 39 - 3 * k - j; }
-  RowPlan begin(int j, int k) const { return {(j + k) % 3 == 0, lo(j, k), hi(j, k)}; }
+  static bool skipped(int j, int k) { return (j + k) % 3 == 0; }
+  bool begin(int j, int k) const { return skipped(j, k); }
   void before_last_block(int j, int k) const {
     int last, below;
 #pragma omp atomic read
@@ -96,63 +94,39 @@ TYPED_TEST(BackendTest, ForEachCellVisitsEachCellOfTheBoxOnce) {
       }
 }
 
-// The row plan: every cell of a row that is not skipped is done once, by the lean functor on the
-// plan's range and by the full one elsewhere on the host, by the full one everywhere on a device
-// (the plan only saves work). A skipped row's cells get nothing on the host; the row hooks run once
-// on every row, before_last_block when the row's last cell is not done yet, and on the host (for a
-// row that is not skipped) when every cell more than a block below it is.
-TYPED_TEST(BackendTest, RowPlanSplitsEachRowBetweenTheLeanAndTheFullFunctor) {
+// The row-end pass: every cell of a row whose begin() did not say "done" is done once, on the host
+// and on a device; a row begin() did gets nothing on the host (a device runs every cell: skipping
+// only saves work); the row hooks run once on every row, before_last_block when the row's last cell
+// is not done yet, and on the host (for a row not skipped) when every cell more than a block below
+// it is. 38 cells a row: four whole blocks and a last one masked to its 6 cells not yet done.
+TYPED_TEST(BackendTest, RowEndsPassDoesEachRowOnceAndSkipsTheRowsBeginDid) {
   const Extent3 e{40, 5, 3};
   Buffer<int, TypeParam> hits(e.cells());
   std::vector<int> zero(std::size_t(e.cells()), 0), host(std::size_t(e.cells()));
   hits.copy_from_host(zero.data(), e.cells());
   const Box3 box{{1, 0, 0}, {39, 5, 3}};
-  for_each_cell_with_row_ends(TypeParam{}, box, MarkCells{hits.data(), e, 1}, MarkCells{hits.data(), e, 10},
-                              PlanRows{hits.data(), e});
+  for_each_cell_with_row_ends(TypeParam{}, box, MarkCells{hits.data(), e}, SkipRows{hits.data(), e});
   hits.copy_to_host(host.data(), e.cells());
-  int lean_rows = 0;
+  int masked_lanes = 0;
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < 5; ++j) {
-      const int at0 = host[std::size_t(e.linear(0, j, k))];
-      EXPECT_EQ(at0, 100) << "row hook, row " << j << " " << k;
-      const bool skip = !TypeParam::on_device && (j + k) % 3 == 0;
-      int first = -1, last = -1, lean = 0;
+      EXPECT_EQ(host[std::size_t(e.linear(0, j, k))], 100) << "row hook, row " << j << " " << k;
+      const bool skip = !TypeParam::on_device && SkipRows::skipped(j, k);
       for (int i = 1; i < 39; ++i) {
         const int h = host[std::size_t(e.linear(i, j, k))];
-        if (skip) {
-          EXPECT_EQ(h, 0) << i << " " << j << " " << k;
-          continue;
-        }
-        // lanes switched off (1000 each) may fall anywhere in the row's box, and only on the host
-        const int done = h % 1000;
-        EXPECT_TRUE(done == 1 || done == 10) << "done once: " << h << " at " << i << " " << j << " " << k;
-        if (TypeParam::on_device) {
-          EXPECT_LT(h, 1000);
-        }
-        if (done == 1) {
-          if (first < 0) first = i;
-          last = i, ++lean;
+        masked_lanes += h / 1000;
+        EXPECT_EQ(h % 1000, skip ? 0 : 1) << "done once: " << h << " at " << i << " " << j << " " << k;
+        if (skip || TypeParam::on_device) {
+          EXPECT_LT(h, 1000) << "no masked lanes here, " << i << " " << j << " " << k;
         }
       }
       const bool below_done = !TypeParam::on_device && !skip;
       EXPECT_EQ(host[std::size_t(e.linear(39, j, k))], 1 + (below_done ? 2 : 0))
           << "before_last_block, row " << j << " " << k;
-      if (skip || lean == 0) continue;
-      ++lean_rows;
-      EXPECT_FALSE(TypeParam::on_device);
-      EXPECT_EQ(lean, last - first + 1) << "one stretch, row " << j << " " << k;
-      // the host widens the plan's full stretches to whole blocks counted from the row's ends, so
-      // that they add no block to the row: the lean stretch keeps the plan's whole blocks only
-      constexpr int W = kHostVectorCells;
-      const int wlo = 1 + (PlanRows::lo(j, k) - 1 + W - 1) / W * W;
-      const int whi = 39 - (39 - PlanRows::hi(j, k) + W - 1) / W * W;
-      EXPECT_EQ(first, wlo) << "row " << j << " " << k;
-      EXPECT_EQ(last, whi - 1) << "row " << j << " " << k;
     }
   if (!TypeParam::on_device) {
-    // the 15 rows less the 5 skipped ones, less row (3, 2), whose plan [18, 30) holds no whole
-    // block once its full stretches are widened: the full functor takes it whole
-    EXPECT_EQ(lean_rows, 9);
+    // the last block [31, 39) of each of the 10 rows not skipped has its 2 cells below 33 off
+    EXPECT_EQ(masked_lanes, 10 * 2);
   }
 }
 
@@ -164,7 +138,7 @@ namespace {
 struct BatchRows {
   int* hits;
   Extent3 e;
-  RowPlan begin(int, int) const { return {false, 1, e.nx - 1}; }
+  static bool begin(int, int) { return false; }
   void before_last_block(int, int) const {}
   static bool batched(int j, int k) { return (j + k) % 4 != 1; }  // the others row by row
   void end_of(int j, int k) const {
@@ -200,7 +174,7 @@ TYPED_TEST(BackendTest, RowBatchesFinishEachRowOnceAfterItsCells) {
   std::vector<int> zero(std::size_t(e.cells()), 0), host(std::size_t(e.cells()));
   hits.copy_from_host(zero.data(), e.cells());
   const Box3 box{{1, 0, 0}, {19, 11, 3}};
-  for_each_cell_with_row_ends(TypeParam{}, box, MarkCells{hits.data(), e, 1}, BatchRows{hits.data(), e});
+  for_each_cell_with_row_ends(TypeParam{}, box, MarkCells{hits.data(), e}, BatchRows{hits.data(), e});
   hits.copy_to_host(host.data(), e.cells());
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < 11; ++j) {
@@ -220,57 +194,57 @@ struct Lanes {
   void operator()(int i, int, int) const { ++plain[i]; }
   void masked(int i, int, int, bool lane_on) const { ++(lane_on ? on : off)[i]; }
 };
-// The hook of a stretch: counts its calls and what was done when it ran (cells by the plain call or
-// a lane switched on).
+// The hook of a row: counts its calls and what was done when it ran (cells by the plain call or a
+// lane switched on).
 struct SeeDone {
   const int* plain;
   const int* on;
   int* calls;
-  int* done_below;  // the cells of [lo, hi − W) done
-  int* last_done;   // 1 if cell hi − 1 was done
-  int lo, hi;
+  int* done_below;  // the cells of [i0, i1 − W) done
+  int* last_done;   // 1 if cell i1 − 1 was done
+  int i0, i1;
   void operator()() const {
     ++*calls;
-    for (int i = lo; i < hi - kHostVectorCells; ++i) *done_below += plain[i] + on[i];
-    if (hi > lo) *last_done = plain[hi - 1] + on[hi - 1];
+    for (int i = i0; i < i1 - kHostVectorCells; ++i) *done_below += plain[i] + on[i];
+    *last_done = plain[i1 - 1] + on[i1 - 1];
   }
 };
 }  // namespace
 
-// The host's row blocks (detail::row_in_blocks) for every stretch [lo, hi) of rows [a0, a1) of 1 to
-// 20 cells: each cell of the stretch done once and no lane outside the row; where the row holds a
-// block, the cells by the plain call but those of the last block, which one masked block of exactly
-// W lanes does (so that the compiler can run it as one vector); the hook once, when the stretch's
-// last cell is not done and every cell more than a block below it is.
-TEST(RowBlocks, EachCellOfTheStretchOnceAndNoLaneOutsideTheRow) {
-  constexpr int W = kHostVectorCells, a0 = 3, n = 30;
-  for (int a1 = a0 + 1; a1 <= a0 + 20; ++a1)
-    for (int lo = a0; lo <= a1; ++lo)
-      for (int hi = lo; hi <= a1; ++hi) {
-        std::vector<int> plain(n, 0), on(n, 0), off(n, 0);
-        int calls = 0, done_below = 0, last_done = 0;
-        const SeeDone hook{plain.data(), on.data(), &calls, &done_below, &last_done, lo, hi};
-        detail::row_in_blocks(Lanes{plain.data(), on.data(), off.data()}, lo, hi, a0, a1, 0, 0, hook);
-        EXPECT_EQ(calls, 1);
-        EXPECT_EQ(last_done, 0) << "[" << lo << ", " << hi << ")";
-        if (a1 - a0 >= W) {
-          EXPECT_EQ(done_below, hi - W > lo ? hi - W - lo : 0) << "[" << lo << ", " << hi << ")";
-        }
-        int lanes = 0, plain_calls = 0;
-        for (int i = 0; i < n; ++i) {
-          const bool in = i >= lo && i < hi, in_row = i >= a0 && i < a1;
-          EXPECT_EQ(plain[i] + on[i], in ? 1 : 0) << "cell " << i << " of [" << lo << ", " << hi << ")";
-          if (!in_row) {
-            EXPECT_EQ(off[i], 0) << "lane off the row [" << a0 << ", " << a1 << ") at " << i;
-          }
-          lanes += on[i] + off[i], plain_calls += plain[i];
-        }
-        if (a1 - a0 >= W && hi > lo) {
-          const int rest = (hi - lo - 1) % W + 1;  // 1 to W cells for the last block
-          EXPECT_EQ(plain_calls, hi - lo - rest) << "[" << lo << ", " << hi << ")";
-          EXPECT_EQ(lanes, W) << "[" << lo << ", " << hi << ")";
-        }
+// The host's row blocks (detail::row_in_blocks) for rows [i0, i1) of 1 to 30 cells: each cell of the
+// row done once and no lane outside it; where the row holds a block, the cells by the plain call but
+// those of the last block, which one masked block of exactly W lanes does (so that the compiler can
+// run it as one vector); the hook once, when the row's last cell is not done and every cell more
+// than a block below it is.
+TEST(RowBlocks, EachCellOfTheRowOnceAndNoLaneOutsideIt) {
+  constexpr int W = kHostVectorCells, i0 = 3, n = 40;
+  for (int i1 = i0 + 1; i1 <= i0 + 30; ++i1) {
+    std::vector<int> plain(n, 0), on(n, 0), off(n, 0);
+    int calls = 0, done_below = 0, last_done = 0;
+    const SeeDone hook{plain.data(), on.data(), &calls, &done_below, &last_done, i0, i1};
+    detail::row_in_blocks(Lanes{plain.data(), on.data(), off.data()}, i0, i1, 0, 0, hook);
+    EXPECT_EQ(calls, 1);
+    EXPECT_EQ(last_done, 0) << "[" << i0 << ", " << i1 << ")";
+    if (i1 - i0 >= W) {
+      EXPECT_EQ(done_below, i1 - W - i0) << "[" << i0 << ", " << i1 << ")";
+    }
+    int lanes = 0, plain_calls = 0;
+    for (int i = 0; i < n; ++i) {
+      const bool in = i >= i0 && i < i1;
+      EXPECT_EQ(plain[i] + on[i], in ? 1 : 0) << "cell " << i << " of [" << i0 << ", " << i1 << ")";
+      if (!in) {
+        EXPECT_EQ(off[i], 0) << "lane off the row [" << i0 << ", " << i1 << ") at " << i;
       }
+      lanes += on[i] + off[i], plain_calls += plain[i];
+    }
+    if (i1 - i0 >= W) {
+      const int rest = (i1 - i0 - 1) % W + 1;  // 1 to W cells for the last block
+      EXPECT_EQ(plain_calls, i1 - i0 - rest) << "[" << i0 << ", " << i1 << ")";
+      EXPECT_EQ(lanes, W) << "[" << i0 << ", " << i1 << ")";
+    } else {
+      EXPECT_EQ(lanes, 0) << "a row shorter than a block takes the plain loop";
+    }
+  }
 }
 
 TYPED_TEST(BackendTest, ReductionsMatchClosedForms) {
