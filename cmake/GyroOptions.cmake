@@ -38,7 +38,17 @@ if(GYRO_OFFLOAD)
   # Offload compilers see the same source; GYRO_OFFLOAD switches the default backend to Device.
   target_compile_definitions(gyro_options INTERFACE GYRO_OFFLOAD=1)
   separate_arguments(_gyro_off UNIX_COMMAND "${GYRO_OFFLOAD_FLAGS}")
-  target_compile_options(gyro_options INTERFACE ${_gyro_off})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # clang compiles a file twice under -fopenmp-targets (host, then device), whether or not it holds a
+    # target region; only the files named by gyro_offload_sources() hold any (the solver's device
+    # instantiations and the backend's test: every other file reaches the device through them), so
+    # only they get the flags. tools/check-offload-objects.sh fails CI if another object has a target
+    # region (clang then compiles it for the host alone: __kmpc_fork_teams without an offload entry).
+    set(GYRO_OFFLOAD_COMPILE_OPTIONS ${_gyro_off} CACHE INTERNAL "")
+  else()
+    # GCC streams only the target regions for its offload compilers: every file may have the flags
+    target_compile_options(gyro_options INTERFACE ${_gyro_off})
+  endif()
   # the offload link step needs the OpenMP flag itself, not only the runtime library
   separate_arguments(_gyro_omp UNIX_COMMAND "${OpenMP_CXX_FLAGS}")
   target_link_options(gyro_options INTERFACE ${_gyro_omp} ${_gyro_off})
@@ -54,3 +64,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   # correctness (GCC's release build is the one tuned and checked with -fopt-info-vec).
   target_compile_options(gyro_options INTERFACE -Wno-pass-failed)
 endif()
+
+# gyro_offload_sources(FILE...): the files, in the calling directory, that hold OpenMP target regions
+# (see GYRO_OFFLOAD above): under clang only they are compiled with the offload flags.
+function(gyro_offload_sources)
+  if(GYRO_OFFLOAD_COMPILE_OPTIONS)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "${GYRO_OFFLOAD_COMPILE_OPTIONS}")
+  endif()
+endfunction()
