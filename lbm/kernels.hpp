@@ -17,6 +17,7 @@
 #include <cstdint>
 
 #include "core/backend.hpp"
+#include "core/select.hpp"
 #include "lbm/collision.hpp"
 #include "lbm/flags.hpp"
 #include "lbm/grid.hpp"
@@ -59,12 +60,7 @@ struct OpenFaces {
   }
 };
 
-/// `a` where the mask is all ones, `b` where it is zero, bit by bit: a select that GCC vectorizes
-/// where `mask ? a : b` on floats stays a branch. A function, not a lambda: a lambda defined inside
-/// a target region crashes GCC's offload compilers (DESIGN.md §9).
-GYRO_INLINE float select_bits(unsigned mask, float a, float b) {
-  return std::bit_cast<float>((std::bit_cast<unsigned>(a) & mask) | (std::bit_cast<unsigned>(b) & ~mask));
-}
+using core::select_bits;
 
 inline int min_of(int a, int b) { return a < b ? a : b; }
 

@@ -23,6 +23,7 @@
 /// wall links, built when the geometry is committed (no flag reads, no neighbour search per step).
 #include <cstdint>
 
+#include "core/select.hpp"
 #include "lbm/flags.hpp"
 #include "lbm/grid.hpp"
 #include "lbm/lattice.hpp"
@@ -44,12 +45,12 @@ struct WallMotion {
     out[1] = u[m][1] + omega[m][2] * rx - omega[m][0] * rz;
     out[2] = u[m][2] + omega[m][0] * ry - omega[m][1] * rx;
   }
-  /// c · u_wall at the point x.
-  float c_dot_u(int m, float cx, float cy, float cz, float x, float y, float z) const {
-    if (!moving[m]) return 0.0f;
+  /// c · u_wall at the point x; exactly 0 for a material at rest. Branch-free (core::select_bits),
+  /// so that GroundRowPrepass's loop vectorizes.
+  GYRO_INLINE float c_dot_u(int m, float cx, float cy, float cz, float x, float y, float z) const {
     float uw[3];
     velocity(m, x, y, z, uw);
-    return cx * uw[0] + cy * uw[1] + cz * uw[2];
+    return core::select_bits(core::mask_of(moving[m]), cx * uw[0] + cy * uw[1] + cz * uw[2], 0.0f);
   }
 };
 
@@ -118,25 +119,45 @@ struct WallLink {
   std::int32_t gap;  // 1 where n − c_d is solid too: the link falls back to half-way
 };
 
+/// The link's wall fraction q, kept in [1e-3, 1]: a wall that just touches the cell (q → 0) gets
+/// κ → 1 without dividing by a vanishing 1 + 2q. Branch-free, for GroundRowPrepass's loop.
+GYRO_INLINE float clamped_fraction(float q) {
+  using core::mask_of, core::select_bits;
+  return select_bits(mask_of(q < 1e-3f), 1e-3f, select_bits(mask_of(q > 1.0f), 1.0f, q));
+}
+
+/// The wall term 6 w_d c_d·u_w of the link from cell (i, j, k) along c_d into material `mat`, the
+/// wall's velocity taken where it crosses the link, at fraction q.
+template <class L>
+GYRO_INLINE float wall_term(const WallMotion& walls, int mat, int d, float q, int i, int j, int k) {
+  const float cx = float(L::cx(d)), cy = float(L::cy(d)), cz = float(L::cz(d));
+  const float cu = walls.c_dot_u(mat, cx, cy, cz, float(i) + q * cx, float(j) + q * cy, float(k) + q * cz);
+  return 6.0f * L::w(d) * cu;
+}
+
+/// The formula at the top: what returns to n along −c_d, from f*_d(n) = fd, f*_d̄(n) = fdb and
+/// f*_d(n − c_d) = fb_d, q clamped, `wall` its wall_term.
+GYRO_INLINE float interpolated_return(float fd, float fdb, float fb_d, float q, float wall) {
+  const float kappa = (1.0f - 2.0f * q) / (1.0f + 2.0f * q);
+  return fd + kappa * (fb_d - fdb) - (1.0f + kappa) * wall;
+}
+
 /// The returning population of the link from cell n (at i, j, k) along c_d into a solid of material
 /// `mat`, its ends at `ahead` = n + c_d and `behind` = n − c_d, the wall at fraction q of the link,
 /// written into its returning_slot from the state after a step of parity LastOdd (the formula at the
-/// top; with `gap`, half-way). LinkPrepass and GroundRowPrepass both write it.
+/// top; with `gap`, half-way). LinkPrepass writes it; GroundRowPrepass the same with the row's offsets.
 template <class L, bool LastOdd>
 GYRO_INLINE void write_returning(float* f, Index N, const WallMotion& walls, Index n, Index ahead,
                                  Index behind, int i, int j, int k, int d, int mat, float q, bool gap) {
   const int db = (d & 1) ? d + 1 : d - 1;
-  const float cx = float(L::cx(d)), cy = float(L::cy(d)), cz = float(L::cz(d));
-  q = q < 1e-3f ? 1e-3f : (q > 1.0f ? 1.0f : q);
-  const float cu = walls.c_dot_u(mat, cx, cy, cz, float(i) + q * cx, float(j) + q * cy, float(k) + q * cz);
-  const float wall = 6.0f * L::w(d) * cu;
+  q = clamped_fraction(q);
+  const float wall = wall_term<L>(walls, mat, d, q, i, j, k);
   const float fd = f[post_slot_of<LastOdd>(N, n, ahead, d)];
   float out = fd - wall;  // one-cell gap: half-way
   if (!gap) {
     const float fdb = f[post_slot_of<LastOdd>(N, n, behind, db)];
     const float fb_d = f[post_slot_of<LastOdd>(N, behind, n, d)];  // f*_d(n − c_d)
-    const float kappa = (1.0f - 2.0f * q) / (1.0f + 2.0f * q);
-    out = fd + kappa * (fb_d - fdb) - (1.0f + kappa) * wall;
+    out = interpolated_return(fd, fdb, fb_d, q, wall);
   }
   f[post_slot_of<!LastOdd>(N, n, ahead, d)] = out;  // returning_slot
 }
@@ -166,31 +187,50 @@ struct LinkPrepass {
 /// the ground's links (all of them where no body touches the ground) live in such rows instead of
 /// the table.
 struct GroundLinkRow {
-  Index n0;      // the row's cell at i = 0: cell i is n0 + i
-  Index ahead;   // (n + c_d) − n, with wrap
-  Index behind;  // (n − c_d) − n, with wrap
+  Index n0;  // the row's cell at i = 0: cell i is n0 + i
+  // the addresses of cell n's link, less n, after a step of parity LastOdd (at[LastOdd]): f*_d(n),
+  // f*_d̄(n), f*_d(n − c_d) and the returning slot (post_slot_of, resolved when the row is made)
+  Index at[2][4];
   std::int32_t j, k, d;
+
+  /// The row of cells n0 + i whose link along c_d has its ends at n + ahead and n + behind.
+  template <class L>
+  static GroundLinkRow make(Index N, Index n0, Index ahead, Index behind, int j, int k, int d) {
+    const int db = (d & 1) ? d + 1 : d - 1;
+    GroundLinkRow r{n0, {}, j, k, d};
+    auto fill = [&]<bool LastOdd>(Index(&at)[4]) {
+      at[0] = post_slot_of<LastOdd>(N, 0, ahead, d);
+      at[1] = post_slot_of<LastOdd>(N, 0, behind, db);
+      at[2] = post_slot_of<LastOdd>(N, behind, 0, d);
+      at[3] = post_slot_of<!LastOdd>(N, 0, ahead, d);
+    };
+    fill.template operator()<false>(r.at[0]);
+    fill.template operator()<true>(r.at[1]);
+    return r;
+  }
 };
 
-/// LinkPrepass for the ground's link rows, (i, r) the cell i of row r: the same write_returning,
-/// with q and the offsets the row's, so that the loop over i reads no records and touches
+/// LinkPrepass for the ground's link rows, (i, r) the cell i of row r: the same formula, with q and
+/// the addresses' offsets the row's, so that the loop over i reads no records and touches
 /// consecutive addresses. The table's pre-pass, over 40-byte records, cost 3–9 % of the aircraft
-/// frame's step at 128³; this one about two thirds of that (docs/BENCHMARKS.md). GCC 12 does not
-/// vectorize the loop (10 of its ~270 instructions use vector registers, 2026-12-20): the
-/// run-time branches on the row's direction and on the wall's motion stay in it.
+/// frame's step at 128³; this one about two thirds of that (docs/BENCHMARKS.md). The loop vectorizes
+/// (GCC 12, -fopt-info-vec) since the row's offsets are resolved in advance and the fraction's clamp
+/// and the wall's motion are bitwise selects: until 2026-12-20 the branches on the row's direction
+/// (post_slot_of) and on the wall's motion kept it scalar.
 template <class L, bool LastOdd>
 struct GroundRowPrepass {
   float* f;
   const GroundLinkRow* rows;
-  Index N;  // slot stride, Grid::slot
   GroundPlane ground;
   WallMotion walls;
 
   GYRO_INLINE void operator()(int i, int r, int) const {
-    const GroundLinkRow row = rows[r];
+    const GroundLinkRow& row = rows[r];
     const Index n = row.n0 + i;
-    write_returning<L, LastOdd>(f, N, walls, n, n + row.ahead, n + row.behind, i, row.j, row.k, row.d,
-                                ground.material, float(row.k) - ground.z, false);
+    const Index* at = row.at[LastOdd];
+    const float q = clamped_fraction(float(row.k) - ground.z);
+    const float wall = wall_term<L>(walls, ground.material, row.d, q, i, row.j, row.k);
+    f[n + at[3]] = interpolated_return(f[n + at[0]], f[n + at[1]], f[n + at[2]], q, wall);
   }
 };
 

@@ -136,7 +136,7 @@ void Solver<L, B>::refresh_links() const {
         core::for_each_index(B{}, wall_link_count_, k);
       }
       if (ground_row_count_ > 0) {
-        GroundRowPrepass<L, LastOdd> k{f_.data(), ground_rows_.data(), grid_.slot, ground_, walls_};
+        GroundRowPrepass<L, LastOdd> k{f_.data(), ground_rows_.data(), ground_, walls_};
         core::for_each_cell(B{}, core::Box3{{1, 0, 0}, {grid_.nx - 1, ground_row_count_, 1}}, k);
       }
     });
@@ -227,7 +227,8 @@ std::vector<GroundLinkRow> Solver<L, B>::take_ground_rows(std::vector<WallLink>&
              regular(table[b], first))
         ++b;
     if (starts && b - a == std::size_t(len)) {
-      rows.push_back({first.n - 1, first.ahead - first.n, first.behind - first.n, first.j, first.k, first.d});
+      rows.push_back(GroundLinkRow::make<L>(g.slot, first.n - 1, first.ahead - first.n,
+                                            first.behind - first.n, first.j, first.k, first.d));
     } else {
       rest.insert(rest.end(), table.begin() + std::ptrdiff_t(a), table.begin() + std::ptrdiff_t(b));
     }
