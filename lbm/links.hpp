@@ -193,20 +193,21 @@ struct GroundLinkRow {
   Index at[2][4];
   std::int32_t j, k, d;
 
-  /// The row of cells n0 + i whose link along c_d has its ends at n + ahead and n + behind.
-  template <class L>
-  static GroundLinkRow make(Index N, Index n0, Index ahead, Index behind, int j, int k, int d) {
-    const int db = (d & 1) ? d + 1 : d - 1;
-    GroundLinkRow r{n0, {}, j, k, d};
-    auto fill = [&]<bool LastOdd>(Index(&at)[4]) {
-      at[0] = post_slot_of<LastOdd>(N, 0, ahead, d);
-      at[1] = post_slot_of<LastOdd>(N, 0, behind, db);
-      at[2] = post_slot_of<LastOdd>(N, behind, 0, d);
-      at[3] = post_slot_of<!LastOdd>(N, 0, ahead, d);
-    };
-    fill.template operator()<false>(r.at[0]);
-    fill.template operator()<true>(r.at[1]);
+  /// The row of cells first + i whose link along c_dir has its ends at n + ahead and n + behind.
+  static GroundLinkRow make(Index N, Index first, Index ahead, Index behind, int row_j, int row_k, int dir) {
+    GroundLinkRow r{first, {}, row_j, row_k, dir};
+    offsets<false>(N, ahead, behind, dir, r.at[0]);
+    offsets<true>(N, ahead, behind, dir, r.at[1]);
     return r;
+  }
+  /// at[LastOdd] of make's row.
+  template <bool LastOdd>
+  static void offsets(Index N, Index ahead, Index behind, int dir, Index (&out)[4]) {
+    const int back = (dir & 1) ? dir + 1 : dir - 1;
+    out[0] = post_slot_of<LastOdd>(N, 0, ahead, dir);
+    out[1] = post_slot_of<LastOdd>(N, 0, behind, back);
+    out[2] = post_slot_of<LastOdd>(N, behind, 0, dir);
+    out[3] = post_slot_of<!LastOdd>(N, 0, ahead, dir);
   }
 };
 

@@ -227,8 +227,8 @@ std::vector<GroundLinkRow> Solver<L, B>::take_ground_rows(std::vector<WallLink>&
              regular(table[b], first))
         ++b;
     if (starts && b - a == std::size_t(len)) {
-      rows.push_back(GroundLinkRow::make<L>(g.slot, first.n - 1, first.ahead - first.n,
-                                            first.behind - first.n, first.j, first.k, first.d));
+      rows.push_back(GroundLinkRow::make(g.slot, first.n - 1, first.ahead - first.n, first.behind - first.n,
+                                         first.j, first.k, first.d));
     } else {
       rest.insert(rest.end(), table.begin() + std::ptrdiff_t(a), table.begin() + std::ptrdiff_t(b));
     }
