@@ -6,16 +6,16 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <numbers>
 #include <sstream>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 namespace gyro::actuator {
 
 namespace {
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
+using core::kDeg;
+using core::kPi;
 
 double lerp(double a, double b, double t) { return a + (b - a) * t; }
 

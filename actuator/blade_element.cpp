@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 namespace gyro::actuator {
 
 namespace {
-constexpr double kPi = std::numbers::pi;
+using core::kPi;
 
 /// Linear interpolation of a station field, held beyond the ends.
 template <class Get>

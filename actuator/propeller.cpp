@@ -2,14 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 namespace gyro::actuator {
 
 namespace {
-constexpr double kRpm = 2.0 * std::numbers::pi / 60.0;
+using core::kRpm;
 }
 
 double EngineModel::available_power_w(double omega) const {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 
@@ -11,7 +12,6 @@ namespace {
 constexpr double kT0 = 288.15;      // K, sea level
 constexpr double kP0 = 101325.0;    // Pa
 constexpr double kLapse = -0.0065;  // K/m, troposphere
-constexpr double kG0 = 9.80665;     // m/s^2
 constexpr double kR = 287.05287;    // J/(kg K), dry air
 constexpr double kGamma = 1.4;
 constexpr double kHTropopause = 11000.0;
@@ -25,12 +25,12 @@ AtmosphereState isa(double h, double delta_isa_k) {
   double t_std, p;
   if (h <= kHTropopause) {
     t_std = kT0 + kLapse * h;
-    p = kP0 * std::pow(t_std / kT0, -kG0 / (kLapse * kR));
+    p = kP0 * std::pow(t_std / kT0, -kStandardGravity / (kLapse * kR));
   } else {
     const double t11 = kT0 + kLapse * kHTropopause;
-    const double p11 = kP0 * std::pow(t11 / kT0, -kG0 / (kLapse * kR));
+    const double p11 = kP0 * std::pow(t11 / kT0, -kStandardGravity / (kLapse * kR));
     t_std = t11;
-    p = p11 * std::exp(-kG0 * (h - kHTropopause) / (kR * t11));
+    p = p11 * std::exp(-kStandardGravity * (h - kHTropopause) / (kR * t11));
   }
   const double t = t_std + delta_isa_k;
   const double rho = p / (kR * t);

@@ -12,6 +12,9 @@
 
 namespace gyro::render {
 
+/// The ink of axes, ticks and labels on plots and slice views (near-black, softer on screen).
+inline constexpr Rgba kInk{30, 30, 30, 255};
+
 enum class Align { Left, Centre, Right };
 
 /// A perspective camera (world coordinates, metres).

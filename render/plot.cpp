@@ -9,7 +9,6 @@
 
 namespace gyro::render {
 namespace {
-constexpr Rgba kInk{30, 30, 30, 255};
 constexpr Rgba kGrid{225, 225, 225, 255};
 
 int font_size(const PlotStyle& st) { return std::max(10, int(std::lround(st.height / 42.0))); }

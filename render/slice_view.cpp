@@ -8,7 +8,6 @@
 
 namespace gyro::render {
 namespace {
-constexpr Rgba kInk{30, 30, 30, 255};
 
 int widest_label(const Ticks& t, int px) {
   int w = 0;

@@ -3,17 +3,17 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 
 #include "actuator/airfoil.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 
 namespace gyro::scenarios {
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kRpm = 2.0 * std::numbers::pi / 60.0;
+using core::kDeg;
+using core::kRpm;
 
 Vec3 read_vec3(ParamReader& r, const std::string& key, const Vec3& fallback, double min, double max) {
   const auto v = r.numbers(key, {fallback.x(), fallback.y(), fallback.z()}, min, max);

@@ -30,6 +30,9 @@ struct FuselagePart {
   bool contains(const Vec3& body_m) const;
 };
 
+/// The material number the fuselage's voxels carry in the lattice's flags (lbm::flag_material).
+inline constexpr int kFuselageMaterial = 1;
+
 /// How the fuselage's aerodynamic load reaches the dynamics.
 enum class FuselageLoads {
   DragArea,  // D = ½ ρ V² f along the airspeed; the voxels still block the flow

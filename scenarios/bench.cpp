@@ -204,8 +204,8 @@ std::vector<BenchRow> run_bench(const BenchOptions& o) {
   return rows;
 }
 
-std::string format_bench(const std::vector<BenchRow>& rows, bool json) {
-  if (json) {
+std::string format_bench(const std::vector<BenchRow>& rows, bool as_json) {
+  if (as_json) {
     nlohmann::json j;
     j["rows"] = nlohmann::json::array();
     for (const auto& r : rows)

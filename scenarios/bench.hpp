@@ -49,6 +49,6 @@ double measure_update_bandwidth_gb_s(int threads);
 
 std::vector<BenchRow> run_bench(const BenchOptions& options);
 /// Human-readable table or JSON (one object with "rows"), as options.json says.
-std::string format_bench(const std::vector<BenchRow>& rows, bool json);
+std::string format_bench(const std::vector<BenchRow>& rows, bool as_json);
 
 }  // namespace gyro::scenarios

@@ -10,8 +10,9 @@
 
 namespace gyro::scenarios {
 
+using Clock = std::chrono::steady_clock;
+
 FrameCost measure_frame_cost(int size, int width, int height, int repeats) {
-  using Clock = std::chrono::steady_clock;
   lbm::SolverConfig cfg;
   cfg.extent = {2 * size, 5, size};
   cfg.tau = 0.52;

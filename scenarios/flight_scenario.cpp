@@ -2,15 +2,15 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <numbers>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 
 namespace gyro::scenarios {
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
+using core::kDeg;
 
 }  // namespace
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
-#include <numbers>
 
 #include "actuator/lattice_rotor.hpp"
 #include "actuator/rotor_speed.hpp"
+#include "core/constants.hpp"
 #include "core/format.hpp"
 
 namespace gyro::scenarios {
@@ -16,7 +16,7 @@ using actuator::Vec3;
 using nlohmann::json;
 
 namespace {
-constexpr double kPi = std::numbers::pi;
+using core::kPi;
 
 /// Hover thrust of the disc with uniform inflow from momentum theory, λ = √(C_T/2), by fixed point:
 /// only to choose the time step before the lattice knows the answer.

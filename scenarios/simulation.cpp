@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <numbers>
 
 #include "actuator/lattice_rotor.hpp"
 #include "core/archive.hpp"
 #include "core/atmosphere.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/log.hpp"
@@ -27,15 +27,13 @@
 namespace gyro::scenarios {
 
 using nlohmann::json;
+using Clock = std::chrono::steady_clock;
 
 namespace {
-constexpr double kPi = std::numbers::pi;
-constexpr double kRpm = 2.0 * kPi / 60.0;
-constexpr double kDeg = kPi / 180.0;
-constexpr double kGravity = 9.80665;  // m/s², standard gravity
-constexpr int kFuselageMaterial = 1;
-
-using Clock = std::chrono::steady_clock;
+using core::kDeg;
+using core::kPi;
+using core::kRpm;
+using core::kStandardGravity;
 
 /// The history columns (SI; the unit is the suffix of each name). Height is that of the lowest gear
 /// contact point above the runway (0 when standing on it), world z is the c.g.'s. Attitude: pitch
@@ -95,7 +93,7 @@ json fly(const FlightScenario& f, const RunOutput& out, bool resume) {
   const auto units =
       core::LatticeUnits::from_speed(dx, d.max_speed_m_s, d.u_lattice_limit, air.density_kg_m3);
   const double dt = units.dt_s;
-  const double mass = ac.mass.mass_kg, weight = mass * kGravity;
+  const double mass = ac.mass.mass_kg, weight = mass * kStandardGravity;
 
   // --- initial state -------------------------------------------------------------------------------
   dynamics::BodyState st;

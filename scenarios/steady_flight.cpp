@@ -15,10 +15,7 @@
 
 namespace gyro::scenarios {
 
-namespace {
-constexpr int kFuselageMaterial = 1;
 using Clock = std::chrono::steady_clock;
-}  // namespace
 
 struct SteadyFlight::Impl {
   const Aircraft& ac;

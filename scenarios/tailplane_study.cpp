@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <numbers>
 #include <sstream>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/log.hpp"
@@ -25,11 +25,11 @@ using Eigen::VectorXd;
 using nlohmann::json;
 
 namespace {
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
-constexpr double kRpm = 2.0 * kPi / 60.0;
+using core::kDeg;
+using core::kPi;
+using core::kRpm;
 constexpr double kMph = 0.44704;  // m/s
-constexpr double kGravity = 9.80665;
+using core::kStandardGravity;
 
 bool starts_with(const std::string& s, const std::string& prefix) {
   if (s.size() < prefix.size()) return false;
@@ -187,9 +187,10 @@ json run_tailplane_study(const TailplaneStudySpec& spec, const std::string& out_
     out.write_atomic("aircraft.resolved.toml", a.str());
   }
   const Aircraft& base = spec.aircraft;
-  const double mass = base.mass.mass_kg, weight = mass * kGravity, radius = base.rotor.geometry.radius_m;
+  const double mass = base.mass.mass_kg, weight = mass * kStandardGravity,
+               radius = base.rotor.geometry.radius_m;
   const dynamics::LongitudinalInertia inertia{mass, base.mass.inertia_kg_m2(1, 1),
-                                              base.rotor_speed.inertia_kg_m2, kGravity};
+                                              base.rotor_speed.inertia_kg_m2, kStandardGravity};
   const double prop_omega = spec.propeller_rpm * kRpm, rho = 1.225;
   // tail geometry (standard position)
   double tail_area = 0, tail_x = 0, tail_z = 0;

@@ -7,12 +7,13 @@
 #include <fstream>
 #include <numbers>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 using namespace gyro::actuator;
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
+using gyro::core::kDeg;
 const std::string kNaca0015 =
     std::string(GYRO_SOURCE_DIR) + "/data/airfoils/naca0015_sheldahl_klimas_1981.txt";
 const std::string kNaca0012 =

@@ -2,15 +2,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
 #include "actuator/lattice_rotor.hpp"
+#include "core/constants.hpp"
 
 using namespace gyro;
 using actuator::Vec3;
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180;
+using gyro::core::kDeg;
 }
 
 // Level aircraft, shaft pitched 10° back: the thrust axis leans aft by 10°; a 5° nose-up attitude adds

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "actuator/lattice_rotor.hpp"
+#include "core/constants.hpp"
 #include "lbm/lattice.hpp"
 #include "lbm/solver.hpp"
 
@@ -16,7 +17,7 @@ using namespace gyro;
 using actuator::Vec3;
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
+using gyro::core::kDeg;
 std::shared_ptr<const actuator::Polar> linear_polar() {
   actuator::AnalyticPolarParams p;
   p.lift_slope_per_rad = 2 * std::numbers::pi;

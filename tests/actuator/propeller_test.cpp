@@ -10,12 +10,13 @@
 #include <numbers>
 
 #include "actuator/blade_element.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 using namespace gyro::actuator;
 
 namespace {
-constexpr double kRpm = 2 * std::numbers::pi / 60;
+using gyro::core::kRpm;
 
 struct Plant {
   BladeElementDisc disc;

@@ -6,12 +6,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 
 using namespace gyro::dynamics;
 
 namespace {
-constexpr double kG = 9.80665;
+using gyro::core::kStandardGravity;
 
 /// Nose wheel 1.6 m ahead of the c.g., two rear points (the V-tail feet) 0.9 m behind and ±0.9 m
 /// to the sides, all 0.8 m below the c.g.
@@ -33,7 +34,7 @@ LoadsFunction on_runway(const std::vector<GearPoint>& gear, double mass, Vec3 ex
   return [&gear, mass, extra](double, const BodyState& s) {
     const GearLoads g = gear_loads(gear, s, 0.0);
     Loads l;
-    l.force_world_n = g.force_world_n + Vec3(0, 0, -mass * kG) + extra;
+    l.force_world_n = g.force_world_n + Vec3(0, 0, -mass * kStandardGravity) + extra;
     l.moment_body_n_m = g.moment_body_n_m;
     return l;
   };
@@ -52,7 +53,7 @@ TEST(LandingGear, StaticLoadSharesMatchHandCalculation) {
   double t = 0;
   for (int n = 0; n < 8000; ++n, t += 1e-3) s = body.step(s, t, 1e-3, loads);
   const GearLoads g = gear_loads(gear, s, 0.0);
-  const double w = 450 * kG;
+  const double w = 450 * kStandardGravity;
   std::printf("[gear] static shares: nose %.4f, rear %.4f / %.4f of W (hand: 0.36, 0.32)\n",
               g.points[0].normal_force_n / w, g.points[1].normal_force_n / w, g.points[2].normal_force_n / w);
   EXPECT_NEAR(g.normal_force_n / w, 1.0, 1e-3);
@@ -69,7 +70,8 @@ TEST(LandingGear, CoastingDeceleratesAtMuG) {
   const auto gear = tricycle(mu);
   const RigidBody body(aircraft(), Freedom::ThreeDof);
   BodyState s;
-  s.position_m = Vec3(0, 0, 0.8 - 450 * kG / (40000 + 2 * 60000));  // level, springs at their static load
+  s.position_m =
+      Vec3(0, 0, 0.8 - 450 * kStandardGravity / (40000 + 2 * 60000));  // level, springs at their static load
   s.velocity_m_s = Vec3(20, 0, 0);
   const auto loads = on_runway(gear, 450);
   double t = 0, t15 = -1, t5 = -1;
@@ -80,9 +82,10 @@ TEST(LandingGear, CoastingDeceleratesAtMuG) {
     if (t5 < 0 && s.velocity_m_s.x() <= 5.0) t5 = t;
   }
   ASSERT_GT(t5, t15);
-  std::printf("[gear] coasting deceleration %.5f m/s² against mu g = %.5f\n", 10.0 / (t5 - t15), mu * kG);
-  EXPECT_NEAR(10.0 / (t5 - t15) / (mu * kG), 1.0, 0.01);
-  EXPECT_NEAR(gear_loads(gear, s, 0.0).rolling_resistance_n / (mu * 450 * kG), 1.0, 0.01);
+  std::printf("[gear] coasting deceleration %.5f m/s² against mu g = %.5f\n", 10.0 / (t5 - t15),
+              mu * kStandardGravity);
+  EXPECT_NEAR(10.0 / (t5 - t15) / (mu * kStandardGravity), 1.0, 0.01);
+  EXPECT_NEAR(gear_loads(gear, s, 0.0).rolling_resistance_n / (mu * 450 * kStandardGravity), 1.0, 0.01);
 }
 
 // Off the ground the gear gives nothing; touchdown and liftoff are reported with time, distance and
@@ -103,14 +106,14 @@ TEST(LandingGear, TouchdownAndLiftoffEvents) {
   double t = 0;
   for (int n = 0; n < 4000; ++n, t += 1e-3) {
     s = body.step(s, t, 1e-3, loads);
-    if (n == 2500) lift = Vec3(0, 0, 1.3 * 450 * kG);  // more lift than weight: it leaves again
+    if (n == 2500) lift = Vec3(0, 0, 1.3 * 450 * kStandardGravity);  // more lift than weight: it leaves again
     tracker.update(t + 1e-3, s, gear_loads(gear, s, 0.0));
   }
   ASSERT_GE(tracker.events().size(), 2u);
   const GearEvent& td = tracker.events().front();
   EXPECT_EQ(td.kind, GearEvent::Touchdown);
-  EXPECT_NEAR(td.vertical_speed_m_s, -std::sqrt(2 * kG * 0.5), kG * 1e-3 + 1e-6);
-  EXPECT_NEAR(td.time_s, std::sqrt(2 * 0.5 / kG), 1e-3 + 1e-9);
+  EXPECT_NEAR(td.vertical_speed_m_s, -std::sqrt(2 * kStandardGravity * 0.5), kStandardGravity * 1e-3 + 1e-6);
+  EXPECT_NEAR(td.time_s, std::sqrt(2 * 0.5 / kStandardGravity), 1e-3 + 1e-9);
   EXPECT_NEAR(td.distance_m, 8.0 * td.time_s, 1e-9);  // no horizontal force in the air
   const GearEvent& lo = tracker.events().back();
   EXPECT_EQ(lo.kind, GearEvent::Liftoff);

@@ -11,6 +11,7 @@
 #include <complex>
 #include <numbers>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "dynamics/longitudinal.hpp"
 
@@ -19,7 +20,7 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 namespace {
-constexpr double kG = 9.80665;
+using gyro::core::kStandardGravity;
 
 TEST(Linearisation, RecoversALinearSystemToRounding) {
   // ẋ = A x + B u + c: every difference is exact, so only rounding is left (issue 8: "to 1e-8").
@@ -65,11 +66,13 @@ TEST(Linearisation, LanchesterPhugoid) {
   // V̇ = (T − D)/m − g sin γ, γ̇ = (L − m g cos γ)/(m V). Linearised about level flight it has
   // ω = √2 g/V and ζ = 1/(√2 L/D) exactly (e.g. Etkin & Reid 1996, §6.6).
   const double m = 450, v0 = 28, e = 4.0, rho = 1.225;
-  const double cl_s = 2 * m * kG / (rho * v0 * v0), cd_s = cl_s / e, thrust = m * kG / e;
+  const double cl_s = 2 * m * kStandardGravity / (rho * v0 * v0), cd_s = cl_s / e,
+               thrust = m * kStandardGravity / e;
   const StateFunction f = [&](const VectorXd& x, const VectorXd&) -> VectorXd {
     const double v = x[0], gam = x[1], q = 0.5 * rho * v * v;
     VectorXd r(2);
-    r << (thrust - q * cd_s) / m - kG * std::sin(gam), (q * cl_s - m * kG * std::cos(gam)) / (m * v);
+    r << (thrust - q * cd_s) / m - kStandardGravity * std::sin(gam),
+        (q * cl_s - m * kStandardGravity * std::cos(gam)) / (m * v);
     return r;
   };
   VectorXd x0(2);
@@ -82,7 +85,7 @@ TEST(Linearisation, LanchesterPhugoid) {
   const std::complex<double> l = tr / 2 + std::sqrt(std::complex<double>(tr * tr / 4 - det));
   const Mode mode = mode_of(l.imag() > 0 ? l : std::conj(l));
   EXPECT_TRUE(mode.oscillatory);
-  EXPECT_NEAR(mode.natural_frequency_rad_s / (std::sqrt(2.0) * kG / v0), 1.0, 1e-7);
+  EXPECT_NEAR(mode.natural_frequency_rad_s / (std::sqrt(2.0) * kStandardGravity / v0), 1.0, 1e-7);
   EXPECT_NEAR(mode.damping_ratio * std::sqrt(2.0) * e, 1.0, 1e-6);
   EXPECT_NEAR(mode.time_to_half_s, std::numbers::ln2 / (mode.damping_ratio * mode.natural_frequency_rad_s),
               1e-9);
@@ -201,16 +204,17 @@ TEST(Longitudinal, DerivativesComeBackFromTheEquations) {
   // and inertia, 63 mph) plus some q and Ω terms; linearising the nonlinear equations of motion about
   // a trim with θ0 = 0.05 and recovering the derivatives removes the kinematic and gravity terms
   // exactly (they are linear in q, and θ enters only the gravity rows).
-  const LongitudinalInertia in{451, 900, 120, kG};
+  const LongitudinalInertia in{451, 900, 120, kStandardGravity};
   const LongitudinalDerivatives ref{-0.205, -0.268, 0.3,    0.01, -0.128, -1.05, -0.5, -0.2,
                                     0.021,  -0.084, -2.055, 0.05, 0.002,  0.03,  0.4,  -0.1};
   const double th0 = 0.05, u0 = 28.2 * std::cos(th0), w0 = 28.2 * std::sin(th0), om0 = 30;
   const StateFunction f = [&](const VectorXd& x, const VectorXd&) -> VectorXd {
     const double du = x[kU] - u0, dw = x[kW] - w0, q = x[kQ], dom = x[kOmega] - om0;
     LongitudinalLoads l;
-    l.x_n = in.mass_kg * (kG * std::sin(th0) + ref.x_u * du + ref.x_w * dw + ref.x_q * q + ref.x_omega * dom);
-    l.z_n =
-        in.mass_kg * (-kG * std::cos(th0) + ref.z_u * du + ref.z_w * dw + ref.z_q * q + ref.z_omega * dom);
+    l.x_n = in.mass_kg * (kStandardGravity * std::sin(th0) + ref.x_u * du + ref.x_w * dw + ref.x_q * q +
+                          ref.x_omega * dom);
+    l.z_n = in.mass_kg * (-kStandardGravity * std::cos(th0) + ref.z_u * du + ref.z_w * dw + ref.z_q * q +
+                          ref.z_omega * dom);
     l.m_n_m = in.iyy_kg_m2 * (ref.m_u * du + ref.m_w * dw + ref.m_q * q + ref.m_omega * dom);
     l.rotor_torque_n_m =
         in.rotor_inertia_kg_m2 * (ref.q_u * du + ref.q_w * dw + ref.q_q * q + ref.q_omega * dom);
@@ -221,7 +225,7 @@ TEST(Longitudinal, DerivativesComeBackFromTheEquations) {
   const Linearisation lin = linearise(f, x0, VectorXd(), VectorXd::Constant(5, 1e-3), VectorXd());
   EXPECT_LT(lin.f0.norm(), 1e-12);
   // truncation of the central difference of −g sin θ: g cos θ0 h²/6 = 1.6e-6
-  EXPECT_NEAR(lin.a(kU, kTheta), -kG * std::cos(th0) * (1 - 1e-6 / 6), 1e-9);
+  EXPECT_NEAR(lin.a(kU, kTheta), -kStandardGravity * std::cos(th0) * (1 - 1e-6 / 6), 1e-9);
   const LongitudinalDerivatives d = longitudinal_derivatives(lin.a, u0, w0);
   const double got[] = {d.x_u, d.x_w, d.x_q, d.x_omega, d.z_u, d.z_w, d.z_q, d.z_omega,
                         d.m_u, d.m_w, d.m_q, d.m_omega, d.q_u, d.q_w, d.q_q, d.q_omega};

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <tuple>
 
+#include "core/constants.hpp"
 #include "test_support.hpp"
 
 using namespace gyro;
@@ -87,7 +88,7 @@ std::function<bool(const Point3&)> turned_ellipsoid(Point3 c, double a, double b
     return xb >= -0.5 * a && (xb * xb) / (a * a) + (y * y + zb * zb) / (b * b) <= 1.0;
   };
 }
-constexpr double kDeg = std::numbers::pi / 180.0;
+using gyro::core::kDeg;
 }  // namespace
 
 // Turning a body cell by cell and back: the cells it ends on are those it started on (move_body keeps

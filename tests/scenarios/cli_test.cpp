@@ -19,11 +19,11 @@
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kData = std::string(GYRO_SOURCE_DIR) + "/tests/scenarios/data/";
 
 using Result = gyro::test::CliResult;
 using gyro::test::fresh_dir;
 using gyro::test::gyrosim;
+using gyro::test::kScenarioData;
 
 /// Removes this process's gyrosim_cli_<pid>* logs and run folders after the tests, unless one failed
 /// (then they are kept to look at).
@@ -46,7 +46,7 @@ class RemoveRunFolders : public ::testing::Environment {
 
 TEST(Cli, RunWritesResultAndResolvedScenario) {
   const fs::path out = fresh_dir("ok");
-  const auto r = gyrosim("run " + kData + "tiny_couette.toml --out " + out.string());
+  const auto r = gyrosim("run " + kScenarioData + "tiny_couette.toml --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream in(out / "result.json");
   const auto j = nlohmann::json::parse(in);
@@ -59,22 +59,22 @@ TEST(Cli, RunWritesResultAndResolvedScenario) {
   ss << res.rdbuf();
   EXPECT_NE(ss.str().find("u_wall"), std::string::npos);
   // a finished result is not overwritten without being asked
-  const auto again = gyrosim("run " + kData + "tiny_couette.toml --out " + out.string());
+  const auto again = gyrosim("run " + kScenarioData + "tiny_couette.toml --out " + out.string());
   EXPECT_EQ(again.code, 2);
   EXPECT_NE(again.err.find("--overwrite"), std::string::npos) << again.err;
-  EXPECT_EQ(gyrosim("run " + kData + "tiny_couette.toml --overwrite --out " + out.string()).code, 0);
+  EXPECT_EQ(gyrosim("run " + kScenarioData + "tiny_couette.toml --overwrite --out " + out.string()).code, 0);
   fs::remove_all(out);
 }
 
 TEST(Cli, BadInputNamesFileKeyAndRangeAndLeavesNoResult) {
   const fs::path out = fresh_dir("bad");
-  auto r = gyrosim("run " + kData + "negative_width.toml --out " + out.string());
+  auto r = gyrosim("run " + kScenarioData + "negative_width.toml --out " + out.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("negative_width.toml:4"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("params.width"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("4 … 4096"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out / "result.json"));
-  r = gyrosim("run " + kData + "unknown_key.toml --out " + out.string());
+  r = gyrosim("run " + kScenarioData + "unknown_key.toml --out " + out.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("widht"), std::string::npos) << r.err;
   // a time step that makes the inflow faster than the lattice speed limit: the message says which
@@ -88,7 +88,7 @@ TEST(Cli, BadInputNamesFileKeyAndRangeAndLeavesNoResult) {
   EXPECT_NE(r.err.find("peak inflow speed U_max 0.3 m/s"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("dx = 0.005 m and dt = 0.01 s"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out / "result.json"));
-  r = gyrosim("run " + kData + "tiny_couette.toml --set params.tau=0.4 --out " + out.string());
+  r = gyrosim("run " + kScenarioData + "tiny_couette.toml --set params.tau=0.4 --out " + out.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("params.tau"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out / "result.json"));
@@ -141,7 +141,7 @@ void expect_newton_on_the_ground_run(std::map<std::string, std::vector<double>>&
 // modules (rotor, propeller, fuselage, gear and weight as recorded in the history).
 TEST(CliFlight, TinyFlightWritesItsFilesAndObeysNewton) {
   const fs::path out = fresh_dir("flight");
-  const auto r = gyrosim("run " + kData + "tiny_flight.toml --out " + out.string());
+  const auto r = gyrosim("run " + kScenarioData + "tiny_flight.toml --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f :
        {"history.csv", "summary.json", "scenario.resolved.toml", "aircraft.resolved.toml", "log.txt"})
@@ -192,7 +192,7 @@ TEST(CliFlight, TinyFlightWritesItsFilesAndObeysNewton) {
 TEST(CliFlight, SixDofFlightObeysEulerAndMovesItsFuselage) {
   const fs::path out = fresh_dir("flight_6dof");
   const auto r =
-      gyrosim("run " + kData + "tiny_flight.toml --set 'freedom=\"6dof\"' " +
+      gyrosim("run " + kScenarioData + "tiny_flight.toml --set 'freedom=\"6dof\"' " +
               "--set domain.cells_per_radius=10 --set initial.pitch_deg=3 --set stop.time_s=1.0 --out " +
               out.string());
   ASSERT_EQ(r.code, 0) << r.err;
@@ -235,21 +235,21 @@ TEST(CliFlight, SixDofFlightObeysEulerAndMovesItsFuselage) {
 // Bad flight input stops before the first step, names the key, and leaves no output folder.
 TEST(CliFlight, BadScenarioStopsBeforeTheFirstStep) {
   const fs::path out = fresh_dir("flight_bad");
-  auto r = gyrosim("run " + kData +
+  auto r = gyrosim("run " + kScenarioData +
                    "tiny_flight.toml --set 'controls.rotor_pitch.points_deg=[[0,0],[2,5],[1,6]]' " +
                    "--set controls.rotor_pitch.start_s=0 --out " + out.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("controls.rotor_pitch"), std::string::npos) << r.err;
-  r = gyrosim("run " + kData +
+  r = gyrosim("run " + kScenarioData +
               "tiny_flight.toml --set 'controls.rotor_pitch={points_deg=[[0,0],[2,5],[1,6]]}' --out " +
               out.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("controls.rotor_pitch.points_deg"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("backwards"), std::string::npos) << r.err;
-  r = gyrosim("run " + kData + "tiny_flight.toml --set controls.colour=1 --out " + out.string());
+  r = gyrosim("run " + kScenarioData + "tiny_flight.toml --set controls.colour=1 --out " + out.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("controls.colour"), std::string::npos) << r.err;
-  r = gyrosim("run " + kData + "tiny_flight.toml --set aircraft=nowhere.toml --out " + out.string());
+  r = gyrosim("run " + kScenarioData + "tiny_flight.toml --set aircraft=nowhere.toml --out " + out.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("nowhere.toml"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
@@ -259,11 +259,11 @@ TEST(CliFlight, BadScenarioStopsBeforeTheFirstStep) {
 // end of the flight is reported, not drawn; history.png after the run; a wrong field name stops the run.
 TEST(CliFlight, FramesAndPlotsAreWritten) {
   const fs::path out = fresh_dir("flight_frames");
-  auto r =
-      gyrosim("run " + kData + "tiny_flight.toml --set stop.time_s=0.3 --set 'outputs.frames=[0.1, 0.25]' " +
-              "--set 'outputs.frame_fields=[\"speed\", \"cp\"]' --set 'outputs.frame_size_px=[320, 200]' " +
-              "--set 'outputs.frame_views=[\"speed\", \"cp\"]' --set outputs.frame_iso_levels.speed=0.5 " +
-              "--set 'outputs.frame_ranges.cp=[-0.1, 0.1]' --out " + out.string());
+  auto r = gyrosim(
+      "run " + kScenarioData + "tiny_flight.toml --set stop.time_s=0.3 --set 'outputs.frames=[0.1, 0.25]' " +
+      "--set 'outputs.frame_fields=[\"speed\", \"cp\"]' --set 'outputs.frame_size_px=[320, 200]' " +
+      "--set 'outputs.frame_views=[\"speed\", \"cp\"]' --set outputs.frame_iso_levels.speed=0.5 " +
+      "--set 'outputs.frame_ranges.cp=[-0.1, 0.1]' --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"frames/speed_xz_t0.10.png", "frames/cp_xz_t0.10.png", "frames/speed_xz_t0.25.png",
                         "frames/cp_xz_t0.25.png", "frames/speed_3d_t0.10.png", "frames/cp_3d_t0.25.png"}) {
@@ -281,7 +281,8 @@ TEST(CliFlight, FramesAndPlotsAreWritten) {
   EXPECT_LT(s["frame_wall_time_max_s"].get<double>(), 5.0);  // sanity only; the 0.5 s budget is in BENCHMARKS
 
   // asked for a movie without ffmpeg: the run completes, the frames stay, the log says what to install
-  r = gyrosim("run " + kData + "tiny_flight.toml --set stop.time_s=0.25 --set 'outputs.frames=[0.1, 0.2]' " +
+  r = gyrosim("run " + kScenarioData +
+                  "tiny_flight.toml --set stop.time_s=0.25 --set 'outputs.frames=[0.1, 0.2]' " +
                   "--set outputs.movie=true --out " + out.string() + "_movie",
               "GYRO_FFMPEG=/nonexistent/ffmpeg ");
   EXPECT_EQ(r.code, 0) << r.err;
@@ -290,7 +291,7 @@ TEST(CliFlight, FramesAndPlotsAreWritten) {
   fs::remove_all(out.string() + "_movie");
 
   // a frame time after the end of the run is refused before the first step
-  r = gyrosim("run " + kData +
+  r = gyrosim("run " + kScenarioData +
               "tiny_flight.toml --set stop.time_s=0.3 --set 'outputs.frames=[0.1, 5]' --out " + out.string() +
               "_late");
   EXPECT_EQ(r.code, 2);
@@ -299,25 +300,26 @@ TEST(CliFlight, FramesAndPlotsAreWritten) {
   EXPECT_FALSE(fs::exists(out.string() + "_late/summary.json"));
 
   // a colour range must have min < max
-  r = gyrosim("run " + kData + "tiny_flight.toml --set 'outputs.frame_ranges.cp=[0.1, -0.1]' --out " +
+  r = gyrosim("run " + kScenarioData + "tiny_flight.toml --set 'outputs.frame_ranges.cp=[0.1, -0.1]' --out " +
               out.string() + "_bad");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("outputs.frame_ranges.cp"), std::string::npos) << r.err;
 
   // frames at events: only names the scenario has
-  r = gyrosim("run " + kData + "tiny_flight.toml --set 'outputs.frames_at_events=[\"liftof\"]' --out " +
-              out.string() + "_bad");
+  r = gyrosim("run " + kScenarioData +
+              "tiny_flight.toml --set 'outputs.frames_at_events=[\"liftof\"]' --out " + out.string() +
+              "_bad");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("\"liftoff\", \"touchdown\", \"max_height\""), std::string::npos) << r.err;
 
   r = gyrosim(
-      "run " + kData +
+      "run " + kScenarioData +
       "tiny_flight.toml --set 'outputs.frames=[0.1]' --set 'outputs.frame_fields=[\"speeed\"]' --out " +
       out.string() + "_bad");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("outputs.frame_fields"), std::string::npos) << r.err;
-  r = gyrosim("run " + kData + "tiny_flight.toml --set 'outputs.frames=[0.2, 0.1]' --out " + out.string() +
-              "_bad");
+  r = gyrosim("run " + kScenarioData + "tiny_flight.toml --set 'outputs.frames=[0.2, 0.1]' --out " +
+              out.string() + "_bad");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("outputs.frames"), std::string::npos) << r.err;
 }
@@ -326,7 +328,7 @@ TEST(CliFlight, FramesAndPlotsAreWritten) {
 TEST(CliFlight, SweepIsResumable) {
   const fs::path out = fresh_dir("sweep");
   const std::string cmd =
-      "sweep " + kData + "tiny_flight.toml --vary stop.time_s=0.1:0.2:0.1 --out " + out.string();
+      "sweep " + kScenarioData + "tiny_flight.toml --vary stop.time_s=0.1:0.2:0.1 --out " + out.string();
   auto r = gyrosim(cmd);
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream csv(out / "sweep.csv");
@@ -352,7 +354,7 @@ TEST(CliFlight, SweepIsResumable) {
 // controls are those of the step that ends at the row's time).
 TEST(CliFlight, EventsRetargetControlsAndStopTheEngine) {
   const fs::path out = fresh_dir("events");
-  const auto r = gyrosim("run " + kData +
+  const auto r = gyrosim("run " + kScenarioData +
                          "tiny_flight.toml --set 'events=[{when=\"time_s\", at=0.6, rotor_pitch_deg=5.0, "
                          "ramp_s=0.2, engine=\"stopped\", name=\"engine failure\"}]' --out " +
                          out.string());
@@ -381,7 +383,7 @@ TEST(CliFlight, EventsRetargetControlsAndStopTheEngine) {
 // output interval, and a below-height event fires on the way down when the history crosses its height.
 TEST(CliFlight, TouchdownAndBelowHeightEventsMatchTheHistory) {
   const fs::path out = fresh_dir("drop");
-  const auto r = gyrosim("run " + kData +
+  const auto r = gyrosim("run " + kScenarioData +
                          "tiny_flight.toml --set initial.height_m=3.0 --set stop.after_touchdown_s=0.1 "
                          "--set 'events=[{when=\"below_height_m\", at=1.0, rotor_pitch_deg=4.0, "
                          "name=\"flare\"}]' --out " +
@@ -436,7 +438,7 @@ TEST(CliFlight, TouchdownAndBelowHeightEventsMatchTheHistory) {
 TEST(CliFlight, JumpRotorEnergyBalances) {
   const fs::path out = fresh_dir("jump");
   const auto r =
-      gyrosim("run " + kData +
+      gyrosim("run " + kScenarioData +
               "tiny_flight.toml --set initial.rotor_rpm=400 --set controls.clutch_release_s=0.1 "
               "--set controls.brake_release_s=0.1 --set 'controls.rotor_pitch={value_deg=0.0}' "
               "--set 'controls.rotor_collective={points_deg=[[0.0, 0.0], [0.1, 0.0], [0.3, 8.0]]}' "

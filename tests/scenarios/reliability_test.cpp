@@ -20,9 +20,9 @@
 namespace fs = std::filesystem;
 using gyro::test::fresh_dir;
 using gyro::test::gyrosim;
+using gyro::test::kScenarioData;
 
 namespace {
-const std::string kData = std::string(GYRO_SOURCE_DIR) + "/tests/scenarios/data/";
 
 std::string bytes(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -33,15 +33,15 @@ std::string bytes(const fs::path& file) {
 
 // The tiny flight with the fuselage loads from the flow (a momentum-exchange reduction every step
 // that feeds the trajectory back into the lattice) and the whole flow written at the end.
-const std::string kRun = "run " + kData +
-                         "tiny_flight.toml --set stop.time_s=0.6 --set initial.speed_m_s=8 "
-                         "--set aircraft_set='[\"fuselage.loads=\\\"flow\\\"\"]' "
-                         "--set outputs.volume_every_s=0.6 --set outputs.plots=false ";
+const std::string kFuselageFlowRun = "run " + kScenarioData +
+                                     "tiny_flight.toml --set stop.time_s=0.6 --set initial.speed_m_s=8 "
+                                     "--set aircraft_set='[\"fuselage.loads=\\\"flow\\\"\"]' "
+                                     "--set outputs.volume_every_s=0.6 --set outputs.plots=false ";
 
 TEST(Determinism, SameInputsAndThreadsGiveBitIdenticalOutputs) {
   const fs::path a = fresh_dir("determinism_a"), b = fresh_dir("determinism_b");
   for (const auto& dir : {a, b}) {
-    const auto r = gyrosim(kRun + "--out " + dir.string(), "OMP_NUM_THREADS=2 ");
+    const auto r = gyrosim(kFuselageFlowRun + "--out " + dir.string(), "OMP_NUM_THREADS=2 ");
     ASSERT_EQ(r.code, 0) << r.err;
   }
   const std::string ha = bytes(a / "history.csv");
@@ -109,23 +109,23 @@ const std::string kRestartArgs =
 
 TEST(Restart, KilledAndResumedRunIsBitIdentical) {
   const fs::path whole = fresh_dir("restart_whole"), killed = fresh_dir("restart_killed");
-  auto r = gyrosim("run " + kData + kRestartArgs + "--out " + whole.string(), "OMP_NUM_THREADS=2 ");
+  auto r = gyrosim("run " + kScenarioData + kRestartArgs + "--out " + whole.string(), "OMP_NUM_THREADS=2 ");
   ASSERT_EQ(r.code, 0) << r.err;
 
   // the same run in the background, killed with SIGKILL as soon as its first checkpoint is in place
-  const std::string failed =
-      kill_at_first_checkpoint("run " + kData + kRestartArgs + "--out " + killed.string(), killed, 60);
+  const std::string failed = kill_at_first_checkpoint(
+      "run " + kScenarioData + kRestartArgs + "--out " + killed.string(), killed, 60);
   ASSERT_TRUE(failed.empty()) << failed;
   ASSERT_FALSE(fs::exists(killed / "summary.json")) << "the run finished before it was killed";
 
   // a changed scenario, or --overwrite with --resume, is refused and leaves the folder as it is
-  r = gyrosim("run " + kData + kRestartArgs + "--set stop.time_s=2 --resume " + killed.string());
+  r = gyrosim("run " + kScenarioData + kRestartArgs + "--set stop.time_s=2 --resume " + killed.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("does not resolve to"), std::string::npos) << r.err;
-  r = gyrosim("run " + kData + kRestartArgs + "--overwrite --resume " + killed.string());
+  r = gyrosim("run " + kScenarioData + kRestartArgs + "--overwrite --resume " + killed.string());
   EXPECT_EQ(r.code, 2);
 
-  r = gyrosim("run " + kData + kRestartArgs + "--resume " + killed.string(), "OMP_NUM_THREADS=2 ");
+  r = gyrosim("run " + kScenarioData + kRestartArgs + "--resume " + killed.string(), "OMP_NUM_THREADS=2 ");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("resumed from"), std::string::npos) << r.err;
   EXPECT_EQ(bytes(killed / "history.csv"), bytes(whole / "history.csv"));
@@ -134,14 +134,14 @@ TEST(Restart, KilledAndResumedRunIsBitIdentical) {
   EXPECT_EQ(summary_without_wall_times(killed), summary_without_wall_times(whole));
 
   // a finished run has nothing to resume; a folder without checkpoints says how to get them
-  r = gyrosim("run " + kData + kRestartArgs + "--resume " + killed.string());
+  r = gyrosim("run " + kScenarioData + kRestartArgs + "--resume " + killed.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("has finished"), std::string::npos) << r.err;
   const fs::path none = fresh_dir("restart_none");
-  r = gyrosim("run " + kData + "tiny_flight.toml --set stop.time_s=0.05 --out " + none.string());
+  r = gyrosim("run " + kScenarioData + "tiny_flight.toml --set stop.time_s=0.05 --out " + none.string());
   ASSERT_EQ(r.code, 0) << r.err;
   fs::remove(none / "summary.json");
-  r = gyrosim("run " + kData + "tiny_flight.toml --set stop.time_s=0.05 --resume " + none.string());
+  r = gyrosim("run " + kScenarioData + "tiny_flight.toml --set stop.time_s=0.05 --resume " + none.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("checkpoint_every_s"), std::string::npos) << r.err;
 }
@@ -156,7 +156,7 @@ TEST(Restart, SixDofResumedFromAnEarlierCheckpointIsBitIdentical) {
       "--set outputs.checkpoint_every_s=0.3 --set outputs.plots=false "
       "--set pilot.roll_hold.integral_gain_per_s=0.5 --set pilot.pitch_hold.gain=1 ";
   const fs::path whole = fresh_dir("restart_6dof_whole"), run = fresh_dir("restart_6dof");
-  auto r = gyrosim("run " + kData + args + "--out " + whole.string(), "OMP_NUM_THREADS=2 ");
+  auto r = gyrosim("run " + kScenarioData + args + "--out " + whole.string(), "OMP_NUM_THREADS=2 ");
   ASSERT_EQ(r.code, 0) << r.err;
   fs::copy(whole, run, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   fs::remove(run / "summary.json");
@@ -165,7 +165,7 @@ TEST(Restart, SixDofResumedFromAnEarlierCheckpointIsBitIdentical) {
   std::sort(ck.begin(), ck.end());
   ASSERT_EQ(ck.size(), 2u);
   fs::remove(ck.back());
-  r = gyrosim("run " + kData + args + "--resume " + run.string(), "OMP_NUM_THREADS=2 ");
+  r = gyrosim("run " + kScenarioData + args + "--resume " + run.string(), "OMP_NUM_THREADS=2 ");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("resumed from"), std::string::npos) << r.err;
   EXPECT_EQ(bytes(run / "history.csv"), bytes(whole / "history.csv"));
@@ -176,9 +176,9 @@ TEST(Restart, DamagedNewestCheckpointFallsBackToTheOneBefore) {
   // two checkpoints kept; the newest one's payload is damaged (one byte flipped): the checksum
   // refuses it and the run resumes from the older one, still ending bit-identical
   const fs::path whole = fresh_dir("restart_damaged_whole"), run = fresh_dir("restart_damaged");
-  auto r = gyrosim("run " + kData + kRestartArgs + "--out " + whole.string(), "OMP_NUM_THREADS=2 ");
+  auto r = gyrosim("run " + kScenarioData + kRestartArgs + "--out " + whole.string(), "OMP_NUM_THREADS=2 ");
   ASSERT_EQ(r.code, 0) << r.err;
-  r = gyrosim("run " + kData + kRestartArgs + "--out " + run.string(), "OMP_NUM_THREADS=2 ");
+  r = gyrosim("run " + kScenarioData + kRestartArgs + "--out " + run.string(), "OMP_NUM_THREADS=2 ");
   ASSERT_EQ(r.code, 0) << r.err;
   fs::remove(run / "summary.json");  // as if it had been killed after its last checkpoint
   std::vector<fs::path> ck;
@@ -190,7 +190,7 @@ TEST(Restart, DamagedNewestCheckpointFallsBackToTheOneBefore) {
     f.seekp(-100, std::ios::end);
     f.put('\x5a');
   }
-  r = gyrosim("run " + kData + kRestartArgs + "--resume " + run.string(), "OMP_NUM_THREADS=2 ");
+  r = gyrosim("run " + kScenarioData + kRestartArgs + "--resume " + run.string(), "OMP_NUM_THREADS=2 ");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("damaged"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(ck.front().filename().string()), std::string::npos) << r.err;
@@ -206,7 +206,7 @@ namespace {
 // on from its checkpoint; nothing half-written ever looks finished.
 TEST(CrashSafeSweep, KilledDuringACaseLosesAndRepeatsNothing) {
   const fs::path out = fresh_dir("sweep_killed");
-  const std::string args = "sweep " + kData +
+  const std::string args = "sweep " + kScenarioData +
                            "tiny_flight.toml --set outputs.checkpoint_every_s=0.3 --set outputs.plots=false "
                            "--vary stop.time_s=0.5:0.7:0.1 --out " +
                            out.string();
@@ -244,7 +244,7 @@ TEST(CrashSafeSweep, KilledDuringACaseLosesAndRepeatsNothing) {
   // the resumed case against the same flight run alone, never stopped: the same history, to the bit
   const fs::path alone = fresh_dir("sweep_case_alone");
   const auto a =
-      gyrosim("run " + kData +
+      gyrosim("run " + kScenarioData +
                   "tiny_flight.toml --set outputs.checkpoint_every_s=0.3 --set outputs.plots=false "
                   "--set stop.time_s=0.6 --out " +
                   alone.string(),

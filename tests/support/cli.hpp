@@ -13,6 +13,9 @@
 
 namespace gyro::test {
 
+/// The scenario files the CLI tests run (tests/scenarios/data/), with the trailing slash.
+inline const std::string kScenarioData = std::string(GYRO_SOURCE_DIR) + "/tests/scenarios/data/";
+
 struct CliResult {
   int code;
   std::string err;
