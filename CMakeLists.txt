@@ -20,6 +20,15 @@ option(GYRO_FUZZ "Build the libFuzzer targets (clang; everything instrumented, A
 option(GYRO_BUILD_TESTS "Build the test suite" ON)
 option(GYRO_LBM_ONLY "Build only core + lbm + the benchmark (offload compile checks)" OFF)
 
+# Unity builds: CMake compiles up to 8 sources of a target as one file, so the headers they share
+# (Eigen, nlohmann/json, the solver's) are parsed once. A fresh build, as the README's commands and
+# CI make, took 298 s instead of 448 s here (release, 2026-12-21); the solver's files stay apart
+# (lbm/CMakeLists.txt). For edit-and-rebuild work, configure with -DCMAKE_UNITY_BUILD=OFF: one
+# changed file then recompiles alone, and a missing #include that a batch-mate hid shows up.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
+
 find_package(OpenMP REQUIRED)
 include(cmake/GyroOptions.cmake)
 

@@ -10,3 +10,6 @@ if(GYRO_OFFLOAD)
   gyro_offload_sources(solver_d3q19_device.cpp solver_d3q27_device.cpp)
 endif()
 target_link_libraries(gyro_lbm PUBLIC gyro_core)
+# Never a unity build (CMAKE_UNITY_BUILD): the solver files are the longest compiles, and kept apart
+# they run on both cores side by side.
+set_target_properties(gyro_lbm PROPERTIES UNITY_BUILD OFF)
