@@ -31,7 +31,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 using core::kDeg;
-using core::kPi;
 using core::kRpm;
 using core::kStandardGravity;
 
