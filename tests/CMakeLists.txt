@@ -8,12 +8,22 @@ add_dependencies(unit_tests gyrosim)
 add_custom_target(validation_tests)
 add_dependencies(validation_tests gyrosim)
 
-# gyro_test(NAME LABEL SOURCES...): one GoogleTest executable, its tests registered with CTest.
+# gyro_test(NAME LABEL [COST c] SOURCES...): one GoogleTest executable, its tests registered with
+# CTest. The test presets run two tests at a time, longest first by the times of the last run; a fresh
+# build has none, and COST (default 10 for validation tests, 0 otherwise) stands in for them so that a
+# long validation case does not start last and run on alone.
 function(gyro_test name label)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "COST" "")
+  if(NOT DEFINED arg_COST)
+    set(arg_COST 0)
+    if(label STREQUAL "validation")
+      set(arg_COST 10)
+    endif()
+  endif()
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE gyro_scenarios GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${arg_COST} DISCOVERY_TIMEOUT 60)
   if(label STREQUAL "unit")
     add_dependencies(unit_tests ${name})
   elseif(label STREQUAL "validation")
@@ -42,7 +52,7 @@ target_compile_definitions(scenarios_test PRIVATE GYROSIM_EXE="$<TARGET_FILE:gyr
                                                   GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gyro_test(validation_test validation lbm/validation_test.cpp)
 target_compile_definitions(validation_test PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gyro_test(tailplane_validation_test validation scenarios/tailplane_validation_test.cpp)
+gyro_test(tailplane_validation_test validation COST 40 scenarios/tailplane_validation_test.cpp)  # 37–53 s
 target_compile_definitions(tailplane_validation_test PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gyro_test(validation_slow_test slow lbm/validation_slow_test.cpp)
 target_compile_definitions(validation_slow_test PRIVATE GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
