@@ -260,6 +260,7 @@ class Solver {
   mutable StepProfile profile_;
 };
 
+// an offload build defines no Solver<D3Q27, Host> (lbm/CMakeLists.txt): a use of it fails to link
 extern template class Solver<D3Q19, core::Host>;
 extern template class Solver<D3Q27, core::Host>;
 #if defined(GYRO_OFFLOAD)
