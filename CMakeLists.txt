@@ -16,6 +16,9 @@ set(GYRO_OFFLOAD_LINKS "" CACHE STRING
 option(GYRO_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
 option(GYRO_WERROR "Treat warnings as errors" OFF)
 option(GYRO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GYRO_FEW_KERNELS
+       "Compile only the solver's step variants with LES and forcing on (6 per lattice, not 16): the sanitizer build (preset debug)"
+       OFF)
 option(GYRO_FUZZ "Build the libFuzzer targets (clang; everything instrumented, ASan + UBSan)" OFF)
 option(GYRO_BUILD_TESTS "Build the test suite" ON)
 option(GYRO_LBM_ONLY "Build only core + lbm + the benchmark (offload compile checks)" OFF)

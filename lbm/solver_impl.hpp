@@ -36,6 +36,17 @@ template <class Fn>
 decltype(auto) with_parity(bool odd, Fn&& fn) {
   return with_flag(odd, std::forward<Fn>(fn));
 }
+
+/// GYRO_FEW_KERNELS (the sanitizer build, lbm/CMakeLists.txt): the step compiles only the variants
+/// that do the most arithmetic — LES on (its constant 0 without LES: ω is then the set rate to within
+/// a few ulps) and the Guo terms on (a zero force where there is none) — and both parities and sponge
+/// modes. Their loads and stores, what the sanitizers check, are those of the variants left out,
+/// which differ only in arithmetic; 6 variants per lattice instead of 16.
+#if defined(GYRO_FEW_KERNELS)
+inline constexpr bool kFewKernels = true;
+#else
+inline constexpr bool kFewKernels = false;
+#endif
 }  // namespace detail
 using detail::with_flag;
 using detail::with_parity;
@@ -56,8 +67,12 @@ template <class L, class B>
 template <class Fn>
 void Solver<L, B>::dispatch(bool odd, Fn&& fn) const {
   // BGK and TRT share the kernels (collide: BGK is TRT with ω− = ω+, CollisionParams::bgk)
-  with_flag(cfg_.smagorinsky_c > 0.0,
-            [&]<bool Les>() { with_parity(odd, [&]<bool Odd>() { fn.template operator()<Les, Odd>(); }); });
+  if constexpr (detail::kFewKernels) {
+    with_parity(odd, [&]<bool Odd>() { fn.template operator()<true, Odd>(); });
+  } else {
+    with_flag(cfg_.smagorinsky_c > 0.0,
+              [&]<bool Les>() { with_parity(odd, [&]<bool Odd>() { fn.template operator()<Les, Odd>(); }); });
+  }
 }
 
 template <class L, class B>
@@ -719,11 +734,11 @@ void Solver<L, B>::step() {
         core::for_each_cell_with_row_ends(
             backend, box, bulk, RowEndStep<L, Les, Odd, true, true, Keep>{bulk, open, row_types, x_rows});
       });
-    } else if (has_force) {
+    } else if (has_force || detail::kFewKernels) {
       const BulkStep<L, Les, Odd, true> bulk{f, flags, g, p, {}};
       core::for_each_cell_with_row_ends(backend, box, bulk,
                                         RowEndStep<L, Les, Odd, true>{bulk, open, row_types, x_rows});
-    } else {
+    } else if constexpr (!detail::kFewKernels) {
       const BulkStep<L, Les, Odd, false> bulk{f, flags, g, p, {}};
       core::for_each_cell_with_row_ends(backend, box, bulk,
                                         RowEndStep<L, Les, Odd, false>{bulk, open, row_types, x_rows});
