@@ -77,6 +77,8 @@ endif()
 # (see GYRO_OFFLOAD above): under clang only they are compiled with the offload flags.
 function(gyro_offload_sources)
   if(GYRO_OFFLOAD_COMPILE_OPTIONS)
-    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "${GYRO_OFFLOAD_COMPILE_OPTIONS}")
+    # compiled with other flags than their target's precompiled header (tests/CMakeLists.txt)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "${GYRO_OFFLOAD_COMPILE_OPTIONS}"
+                                                   SKIP_PRECOMPILE_HEADERS ON)
   endif()
 endfunction()

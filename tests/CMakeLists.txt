@@ -8,6 +8,16 @@ add_dependencies(unit_tests gyrosim)
 add_custom_target(validation_tests)
 add_dependencies(validation_tests gyrosim)
 
+# The headers most test files include, precompiled once for every test executable (REUSE_FROM in
+# gyro_test): each test file parsed about 280 000 preprocessed lines of them before compiling any of
+# its own code. The owner is a library of one empty file with the test executables' flags.
+add_library(gyro_test_pch OBJECT support/pch.cpp)
+target_link_libraries(gyro_test_pch PRIVATE gyro_scenarios GTest::gtest_main)
+target_include_directories(gyro_test_pch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_precompile_headers(gyro_test_pch PRIVATE
+  <gtest/gtest.h> <nlohmann/json.hpp> <algorithm> <cmath> <filesystem> <fstream> <map> <sstream> <string>
+  <vector> <core/error.hpp> <lbm/solver.hpp> <scenarios/aircraft.hpp> <scenarios/flight_scenario.hpp>)
+
 # gyro_test(NAME LABEL [COST c] SOURCES...): one GoogleTest executable, its tests registered with
 # CTest. The test presets run two tests at a time, longest first by the times of the last run; a fresh
 # build has none, and COST (default 10 for validation tests, 0 otherwise) stands in for them so that a
@@ -23,6 +33,7 @@ function(gyro_test name label)
   add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE gyro_scenarios GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
+  target_precompile_headers(${name} REUSE_FROM gyro_test_pch)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} COST ${arg_COST} DISCOVERY_TIMEOUT 60)
   if(label STREQUAL "unit")
     add_dependencies(unit_tests ${name})
