@@ -1,20 +1,24 @@
 # Offload compile checks (GYRO_LBM_ONLY): core + lbm + the benchmark, no scenario parsing.
+add_library(gyrosim-bench-objects OBJECT ../bench.cpp bench_main.cpp)
+target_link_libraries(gyrosim-bench-objects PRIVATE gyro_lbm)
+
+# gyro_bench_executable(NAME [LINK_FLAG...]): the benchmark linked from those objects.
+function(gyro_bench_executable name)
+  add_executable(${name} $<TARGET_OBJECTS:gyrosim-bench-objects>)
+  target_link_libraries(${name} PRIVATE gyro_lbm)
+  target_link_options(${name} PRIVATE ${ARGN})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endfunction()
+
 if(GYRO_OFFLOAD_LINKS)
   # one benchmark per offload target, from the same objects: gyrosim-bench-<name>
-  add_library(gyrosim-bench-objects OBJECT ../bench.cpp bench_main.cpp)
-  target_link_libraries(gyrosim-bench-objects PRIVATE gyro_lbm)
   foreach(name IN LISTS GYRO_OFFLOAD_LINKS)
     if(NOT DEFINED GYRO_OFFLOAD_LINK_FLAGS_${name})
       message(FATAL_ERROR "GYRO_OFFLOAD_LINKS names '${name}' but GYRO_OFFLOAD_LINK_FLAGS_${name} is not set")
     endif()
     separate_arguments(_flags UNIX_COMMAND "${GYRO_OFFLOAD_LINK_FLAGS_${name}}")
-    add_executable(gyrosim-bench-${name} $<TARGET_OBJECTS:gyrosim-bench-objects>)
-    target_link_libraries(gyrosim-bench-${name} PRIVATE gyro_lbm)
-    target_link_options(gyrosim-bench-${name} PRIVATE ${_flags})
-    set_target_properties(gyrosim-bench-${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+    gyro_bench_executable(gyrosim-bench-${name} ${_flags})
   endforeach()
 else()
-  add_executable(gyrosim-bench ../bench.cpp bench_main.cpp)
-  target_link_libraries(gyrosim-bench PRIVATE gyro_lbm)
-  set_target_properties(gyrosim-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  gyro_bench_executable(gyrosim-bench)
 endif()
