@@ -9,8 +9,9 @@ add_custom_target(validation_tests)
 add_dependencies(validation_tests gyrosim)
 
 # The headers most test files include, precompiled once for every test executable (REUSE_FROM in
-# gyro_test): each test file parsed about 280 000 preprocessed lines of them before compiling any of
-# its own code. The owner is a library of one empty file with the test executables' flags.
+# gyro_test): a test file parsed 105 000 to 234 000 preprocessed lines (units_test.cpp,
+# flight_test.cpp) before compiling any of its own code. The owner is a library of one empty file
+# with the test executables' flags.
 add_library(gyro_test_pch OBJECT support/pch.cpp)
 target_link_libraries(gyro_test_pch PRIVATE gyro_scenarios GTest::gtest_main)
 target_include_directories(gyro_test_pch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
