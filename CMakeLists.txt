@@ -17,7 +17,7 @@ option(GYRO_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
 option(GYRO_WERROR "Treat warnings as errors" OFF)
 option(GYRO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GYRO_FEW_KERNELS
-       "Compile only the solver's step variants with LES and forcing on (6 per lattice, not 16): the sanitizer build (preset debug)"
+       "Compile only the solver's step variants with LES and forcing on (6 per lattice, not 16): the sanitizer build and the GPU compile check (presets debug, offload-gpus)"
        OFF)
 option(GYRO_FUZZ "Build the libFuzzer targets (clang; everything instrumented, ASan + UBSan)" OFF)
 option(GYRO_BUILD_TESTS "Build the test suite" ON)

@@ -37,11 +37,13 @@ decltype(auto) with_parity(bool odd, Fn&& fn) {
   return with_flag(odd, std::forward<Fn>(fn));
 }
 
-/// GYRO_FEW_KERNELS (the sanitizer build, lbm/CMakeLists.txt): the step compiles only the variants
-/// that do the most arithmetic — LES on (its constant 0 without LES: ω is then the set rate to within
-/// a few ulps) and the Guo terms on (a zero force where there is none) — and both parities and sponge
-/// modes. Their loads and stores, what the sanitizers check, are those of the variants left out,
-/// which differ only in arithmetic; 6 variants per lattice instead of 16.
+/// GYRO_FEW_KERNELS (the sanitizer build and the CI's GPU compile check, lbm/CMakeLists.txt): the
+/// step compiles only the variants that do the most arithmetic — LES on (its constant 0 without LES:
+/// ω is then the set rate to within a few ulps) and the Guo terms on (a zero force where there is
+/// none) — and both parities and sponge modes. Their loads and stores, what the sanitizers check, are
+/// those of the variants left out, which differ only in arithmetic; 6 variants per lattice instead of
+/// 16. The 10 left out are these 6 with the LES or Guo terms compiled out (`collide`), so the 6 hold
+/// all of the kernels' code: what a compile check needs.
 #if defined(GYRO_FEW_KERNELS)
 inline constexpr bool kFewKernels = true;
 #else
