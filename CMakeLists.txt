@@ -19,6 +19,8 @@ option(GYRO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(GYRO_FEW_KERNELS
        "Compile only the solver's step variants with LES and forcing on (6 per lattice, not 16): the sanitizer build and the GPU compile check (presets debug, offload-gpus)"
        OFF)
+set(GYRO_SCENARIOS_TESTS_FLAGS "" CACHE STRING
+    "Compile flags added for scenarios/ and tests/ only (preset debug: -O0, see CMakePresets.json)")
 option(GYRO_FUZZ "Build the libFuzzer targets (clang; everything instrumented, ASan + UBSan)" OFF)
 option(GYRO_BUILD_TESTS "Build the test suite" ON)
 option(GYRO_LBM_ONLY "Build only core + lbm + the benchmark (offload compile checks)" OFF)
@@ -52,6 +54,13 @@ find_package(nlohmann_json 3 REQUIRED)
 add_subdirectory(actuator)
 add_subdirectory(dynamics)
 add_subdirectory(render)
+# From here on (the scenario layer, gyrosim and the tests) compile with GYRO_SCENARIOS_TESTS_FLAGS too;
+# the libraries above keep the build type's flags. The sanitizer build uses it for -O0: with ASan +
+# UBSan the optimiser is most of the compile (the scenarios' first unity batch 62 s at -O1, 32 s at
+# -O0; 30 s at -O1 unsanitized), while the tests spend their time in the libraries' loops, which stay
+# at -O1 (the debug unit tests: 149 and 164 s against 159 s; 568 s with everything at -O0; 2026-12-21).
+separate_arguments(_gyro_outer_flags UNIX_COMMAND "${GYRO_SCENARIOS_TESTS_FLAGS}")
+add_compile_options(${_gyro_outer_flags})
 add_subdirectory(scenarios)
 
 if(GYRO_BUILD_TESTS)
