@@ -55,10 +55,11 @@ add_subdirectory(actuator)
 add_subdirectory(dynamics)
 add_subdirectory(render)
 # From here on (the scenario layer, gyrosim and the tests) compile with GYRO_SCENARIOS_TESTS_FLAGS too;
-# the libraries above keep the build type's flags. The sanitizer build uses it for -O0: with ASan +
-# UBSan the optimiser is most of the compile (the scenarios' first unity batch 62 s at -O1, 32 s at
-# -O0; 30 s at -O1 unsanitized), while the tests spend their time in the libraries' loops, which stay
-# at -O1 (the debug unit tests: 149 and 164 s against 159 s; 568 s with everything at -O0; 2026-12-21).
+# the libraries above keep the build type's flags. The sanitizer and offload-host builds use it for
+# -O0: the optimiser is most of their compile (the scenarios' first unity batch: sanitized, 62 s at
+# -O1 and 32 s at -O0; clang 45 s at -O2 and 18 s at -O0), while the tests spend their time in the
+# libraries' loops, which keep their flags (the debug unit tests: 149 and 164 s against 159 s; 568 s
+# with every library at -O0; 2026-12-21).
 separate_arguments(_gyro_outer_flags UNIX_COMMAND "${GYRO_SCENARIOS_TESTS_FLAGS}")
 add_compile_options(${_gyro_outer_flags})
 add_subdirectory(scenarios)
