@@ -33,15 +33,17 @@ std::string bytes(const fs::path& file) {
 
 // The tiny flight with the fuselage loads from the flow (a momentum-exchange reduction every step
 // that feeds the trajectory back into the lattice) and the whole flow written at the end.
-const std::string kFuselageFlowRun = "run " + kScenarioData +
-                                     "tiny_flight.toml --set stop.time_s=0.6 --set initial.speed_m_s=8 "
-                                     "--set aircraft_set='[\"fuselage.loads=\\\"flow\\\"\"]' "
-                                     "--set outputs.volume_every_s=0.6 --set outputs.plots=false ";
+// (Without "run " + kScenarioData: see kVolumeArgs in volume_test.cpp.)
+const std::string kFuselageFlowArgs =
+    "tiny_flight.toml --set stop.time_s=0.6 --set initial.speed_m_s=8 "
+    "--set aircraft_set='[\"fuselage.loads=\\\"flow\\\"\"]' "
+    "--set outputs.volume_every_s=0.6 --set outputs.plots=false ";
 
 TEST(Determinism, SameInputsAndThreadsGiveBitIdenticalOutputs) {
   const fs::path a = fresh_dir("determinism_a"), b = fresh_dir("determinism_b");
   for (const auto& dir : {a, b}) {
-    const auto r = gyrosim(kFuselageFlowRun + "--out " + dir.string(), "OMP_NUM_THREADS=2 ");
+    const auto r =
+        gyrosim("run " + kScenarioData + kFuselageFlowArgs + "--out " + dir.string(), "OMP_NUM_THREADS=2 ");
     ASSERT_EQ(r.code, 0) << r.err;
   }
   const std::string ha = bytes(a / "history.csv");

@@ -53,13 +53,16 @@ double median(std::vector<double> v) {
 }
 
 // The demo gyroplane rolls at 5 m/s with the brake on; outputs at the first step and every 0.1 s.
-const std::string kVolumeRun = "run " + kScenarioData +
-                               "tiny_flight.toml --set stop.time_s=0.2 --set initial.speed_m_s=5 "
-                               "--set outputs.volume_every_s=0.1 --set outputs.plots=false ";
+// Without the "run " + kScenarioData in front, which each test adds: a namespace-scope string built
+// from that inline variable read it before it was initialized under clang 14 at -O0 (offload-host,
+// 2026-12-21), against the order [basic.start.dynamic] gives inline variables.
+const std::string kVolumeArgs =
+    "tiny_flight.toml --set stop.time_s=0.2 --set initial.speed_m_s=5 "
+    "--set outputs.volume_every_s=0.1 --set outputs.plots=false ";
 
 TEST(VolumeOutput, FilesDescribeTheFlight) {
   const fs::path out = fresh_dir("volume");
-  const auto r = gyrosim(kVolumeRun + "--out " + out.string());
+  const auto r = gyrosim("run " + kScenarioData + kVolumeArgs + "--out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto s = summary(out);
   const double dt = s["dt_s"].get<double>(), dx = s["dx_m"].get<double>();
@@ -148,8 +151,9 @@ TEST(VolumeOutput, FilesDescribeTheFlight) {
 
 TEST(VolumeOutput, AircraftFrameVelocityIsMinusV) {
   const fs::path out = fresh_dir("volume_aircraft");
-  const auto r = gyrosim(
-      kVolumeRun + "--set stop.time_s=0.01 --set outputs.frame_velocity=\"aircraft\" --out " + out.string());
+  const auto r =
+      gyrosim("run " + kScenarioData + kVolumeArgs +
+              "--set stop.time_s=0.01 --set outputs.frame_velocity=\"aircraft\" --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto rows = read_pvd(out / "flow.pvd");
   ASSERT_FALSE(rows.empty());
@@ -172,7 +176,8 @@ TEST(VolumeOutput, AFullDiskStopsTheRunWithAMessage) {
   // the same RLIMIT_FSIZE trick as the render tests, through the shell: every file is limited to
   // 64 KiB, which the first .vti (≈ 120 kB) exceeds
   const fs::path out = fresh_dir("volume_full");
-  const auto r = gyrosim(kVolumeRun + "--out " + out.string(), "ulimit -f 64; trap '' XFSZ; ");
+  const auto r =
+      gyrosim("run " + kScenarioData + kVolumeArgs + "--out " + out.string(), "ulimit -f 64; trap '' XFSZ; ");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("flow_0000.vti"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("disk may be full"), std::string::npos) << r.err;

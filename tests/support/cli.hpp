@@ -13,7 +13,8 @@
 
 namespace gyro::test {
 
-/// The scenario files the CLI tests run (tests/scenarios/data/), with the trailing slash.
+/// The scenario files the CLI tests run (tests/scenarios/data/), with the trailing slash. Read it in
+/// functions only, not in another namespace-scope initializer (see kVolumeArgs in volume_test.cpp).
 inline const std::string kScenarioData = std::string(GYRO_SOURCE_DIR) + "/tests/scenarios/data/";
 
 struct CliResult {
