@@ -153,7 +153,11 @@ TEST(Aircraft, FuselageFromAnStlFile) {
 // aircraft_set reaches the aircraft: its pre-rotator holds 480 rpm instead of the demo's 200.
 TEST(FlightScenarios, ShippedFilesReadAndAircraftSetApplies) {
   for (const char* name : {"classic_takeoff", "vertical_takeoff", "engine_failure", "glide"}) {
-    const std::string file = std::string(GYRO_SOURCE_DIR) + "/scenarios/" + name + ".toml";
+    // appended, not `std::string(…) + name + ".toml"`: GCC 12 -O3 reported that chain, inlined
+    // here, as -Warray-bounds on std::string's own memcpy (a false positive, an error with -Werror)
+    std::string file = GYRO_SOURCE_DIR "/scenarios/";
+    file += name;
+    file += ".toml";
     toml::table t = load_toml(file);
     EXPECT_EQ(config_error([&] { (void)read_flight_scenario(t, file); }), "") << name;
   }
