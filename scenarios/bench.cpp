@@ -73,13 +73,29 @@ constexpr double kFrameAcceleration = 1e-6;
 /// Setup::Frame: the aircraft frame as the coupled simulation runs it (the takeoff scenarios' far
 /// field) — every face far field with a 4-cell sponge in front, inflow faces included, the ground a
 /// moving plane 0.3 of the way up, and set_frame / set_ground called before every step.
+/// Setup::FrameNoSponge: the same without the sponge, which issue 3 makes optional: the far-field
+/// faces' and the ground's own work.
 /// Setup::PeriodicForced: the periodic box with the frame's uniform force, the bulk step the frame's
 /// boundary work is measured against (the force is the frame's, but it acts on every fluid cell).
-enum class Setup { Periodic, PeriodicForced, Frame };
+enum class Setup { Periodic, PeriodicForced, Frame, FrameNoSponge };
+
+const char* setup_name(Setup s) {
+  switch (s) {
+    case Setup::Periodic:
+      return "periodic";
+    case Setup::PeriodicForced:
+      return "periodic_forced";
+    case Setup::Frame:
+      return "aircraft_frame";
+    case Setup::FrameNoSponge:
+      return "frame_no_sponge";
+  }
+  return "?";
+}
 
 template <class L>
 BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, Setup setup) {
-  const bool frame = setup == Setup::Frame;
+  const bool frame = setup == Setup::Frame || setup == Setup::FrameNoSponge;
   omp_set_num_threads(threads);
   lbm::SolverConfig cfg;
   cfg.extent = {size, size, size};
@@ -89,8 +105,10 @@ BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, 
   if (frame) {
     cfg.faces.fill(lbm::FaceKind::FarField);
     cfg.u_inf = {-0.05, 0.0, 0.0};
-    cfg.sponge_cells = 4;
-    cfg.sponge_inflow = true;
+    if (setup == Setup::Frame) {
+      cfg.sponge_cells = 4;
+      cfg.sponge_inflow = true;
+    }
   }
   lbm::Solver<L> s(cfg);
   // the frame's force −ρ∞ a, with ρ∞ = 1
@@ -126,7 +144,7 @@ BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, 
   s.check_health();
   BenchRow r;
   r.lattice = L::name;
-  r.setup = frame ? "aircraft_frame" : (setup == Setup::PeriodicForced ? "periodic_forced" : "periodic");
+  r.setup = setup_name(setup);
   r.cells = long(s.grid().n_cells);
   r.threads = threads;
   r.steps = steps;
@@ -168,20 +186,20 @@ std::vector<BenchRow> run_bench(const BenchOptions& o) {
         core::log_info("bench: {} {}^3 {} thread(s): {:.1f} MLUPS", r.lattice, size, t, r.mlups);
         rows.push_back(r);
       }
-  // Cost of the aircraft frame (far-field faces and their sponge, moving ground, per-step frame
-  // updates) against the periodic box with the same uniform force: D3Q19 at 128^3 (or the nearest
-  // size asked for) on the most threads, in three interleaved pairs so that drift of the shared
-  // machine hits both alike.
+  // Cost of the aircraft frame (far-field faces, with and without their sponge, moving ground,
+  // per-step frame updates) against the periodic box with the same uniform force: D3Q19 at 128^3 (or
+  // the nearest size asked for) on the most threads, in three interleaved rounds so that drift of the
+  // shared machine hits all three alike.
   if (o.frame_overhead && !o.sizes.empty()) {
     int size = o.sizes.front();
     for (int n : o.sizes)
       if (std::abs(n - 128) < std::abs(size - 128)) size = n;
     const int t = *std::max_element(o.threads.begin(), o.threads.end());
     for (int pair = 0; pair < 3; ++pair)
-      for (Setup setup : {Setup::PeriodicForced, Setup::Frame}) {
+      for (Setup setup : {Setup::PeriodicForced, Setup::Frame, Setup::FrameNoSponge}) {
         BenchRow r = bench_one<lbm::D3Q19>(size, t, bandwidth[t], o.min_seconds, setup);
         r.pair = pair + 1;
-        core::log_info("bench: frame pair {}: D3Q19 {}^3 {} {:.1f} MLUPS", pair + 1, size, r.setup, r.mlups);
+        core::log_info("bench: frame round {}: D3Q19 {}^3 {} {:.1f} MLUPS", pair + 1, size, r.setup, r.mlups);
         rows.push_back(r);
       }
   }
@@ -240,39 +258,46 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool as_json) {
         r.lattice, r.setup, r.cells, r.threads, r.mlups, r.bytes_per_cell, r.bandwidth_gb_s,
         r.bandwidth_gb_s * 1e3 / r.bytes_per_cell, r.fraction_of_limit, r.update_bandwidth_gb_s,
         r.fraction_of_update_limit, r.special_fraction);
-  // the frame's cost: mean over the pairs of (frame time / forced periodic time) − 1 per step; the
-  // same against the forced periodic step scaled to the frame's non-solid cells (the bulk work the
-  // frame does, its ground's solid rows skipped: issue 3's measure); and the boundary parts' own time
-  // against the frame's bulk pass
-  double ratio = 0, over_fluid = 0, fluid = 1, parts[4] = {0, 0, 0, 0};
-  int pairs = 0;
-  for (std::size_t a = 0; a + 1 < rows.size(); ++a)
-    if (rows[a].pair > 0 && rows[a].setup == "periodic_forced" && rows[a + 1].setup == "aircraft_frame") {
-      const BenchRow& fr = rows[a + 1];
-      ratio += rows[a].mlups / fr.mlups;
-      over_fluid += rows[a].mlups / fr.mlups / fr.fluid_fraction;
-      fluid = fr.fluid_fraction;
-      parts[0] += fr.face_prepass, parts[1] += fr.link_prepass, parts[2] += fr.special,
-          parts[3] += fr.setters;
-      ++pairs;
+  // the frame's cost, for each frame setup: mean over the rounds of (frame time / forced periodic
+  // time) − 1 per step; the same against the forced periodic step scaled to the frame's non-solid
+  // cells (the bulk work the frame does, its ground's solid rows skipped: issue 3's measure); and the
+  // boundary parts' own time against the frame's bulk pass
+  struct FrameCost {
+    double ratio = 0, over_fluid = 0, fluid = 1, parts[4] = {0, 0, 0, 0};
+    int rounds = 0;
+  };
+  std::map<std::string, FrameCost> cost;
+  for (std::size_t a = 0; a < rows.size(); ++a) {
+    if (rows[a].pair == 0 || rows[a].setup != "periodic_forced") continue;
+    for (std::size_t b = a + 1; b < rows.size() && rows[b].pair == rows[a].pair; ++b) {
+      const BenchRow& fr = rows[b];
+      FrameCost& c = cost[fr.setup];
+      c.ratio += rows[a].mlups / fr.mlups;
+      c.over_fluid += rows[a].mlups / fr.mlups / fr.fluid_fraction;
+      c.fluid = fr.fluid_fraction;
+      c.parts[0] += fr.face_prepass, c.parts[1] += fr.link_prepass, c.parts[2] += fr.special,
+          c.parts[3] += fr.setters;
+      ++c.rounds;
     }
-  if (pairs > 0) {
-    for (double& x : parts) x *= 100.0 / pairs;
+  }
+  for (const auto& [setup, c] : cost) {
+    const char* what = setup == "aircraft_frame" ? "far field with sponge + moving ground"
+                                                 : "far field without sponge + moving ground";
+    double parts[4];
+    for (int p = 0; p < 4; ++p) parts[p] = c.parts[p] * 100.0 / c.rounds;
     s += core::fmt(
-        "aircraft frame (far field with sponge + moving ground): step time {:+.1f} % against the "
-        "periodic step with the same uniform force ({} pairs; the bulk loop skips its ground's solid "
-        "rows)\n",
-        (ratio / pairs - 1.0) * 100.0, pairs);
+        "{} ({}): step time {:+.1f} % against the periodic step with the same uniform force ({} rounds; "
+        "the bulk loop skips its ground's solid rows)\n",
+        setup, what, (c.ratio / c.rounds - 1.0) * 100.0, c.rounds);
     s += core::fmt(
-        "aircraft frame: boundary work (ground and far field) {:+.1f} % against the forced periodic "
-        "step scaled to its {:.1f} % non-solid cells (all the frame does beyond their bulk update)\n",
-        (over_fluid / pairs - 1.0) * 100.0, fluid * 100.0);
+        "{}: boundary work (ground and far field) {:+.1f} % against the forced periodic step scaled to its "
+        "{:.1f} % non-solid cells (all the frame does beyond their bulk update)\n",
+        setup, (c.over_fluid / c.rounds - 1.0) * 100.0, c.fluid * 100.0);
     s += core::fmt(
-        "aircraft frame: boundary parts take {:.1f} % of its bulk pass (face pre-pass {:.1f}, "
-        "wall links {:.1f}, special list {:.1f}, set_frame + set_ground {:.1f}; not counted, as they "
-        "run inside the bulk pass: the open x-end cells, the x faces' state off their edges and the "
-        "sponge)\n",
-        parts[0] + parts[1] + parts[2] + parts[3], parts[0], parts[1], parts[2], parts[3]);
+        "{}: boundary parts take {:.1f} % of its bulk pass (face pre-pass {:.1f}, wall links {:.1f}, "
+        "special list {:.1f}, set_frame + set_ground {:.1f}; not counted, as they run inside the bulk "
+        "pass: the open x-end cells, the x faces' state off their edges and the sponge)\n",
+        setup, parts[0] + parts[1] + parts[2] + parts[3], parts[0], parts[1], parts[2], parts[3]);
   }
   return s;
 }

@@ -17,8 +17,10 @@ struct BenchOptions {
 
 struct BenchRow {
   std::string lattice;
-  std::string setup;  // "periodic", "periodic_forced" (the frame pairs' reference) or "aircraft_frame"
-  int pair = 0;       // 1…3 for the interleaved frame-overhead pairs, 0 otherwise
+  // "periodic", "periodic_forced" (the frame rounds' reference), "aircraft_frame" (with its sponge)
+  // or "frame_no_sponge" (the same frame, its optional sponge off)
+  std::string setup;
+  int pair = 0;  // 1…3 for the interleaved frame-overhead rounds, 0 otherwise
   long cells;
   int threads;
   double mlups;
