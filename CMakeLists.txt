@@ -20,7 +20,7 @@ option(GYRO_FEW_KERNELS
        "Compile only the solver's step variants with LES and forcing on (6 per lattice, not 16): the sanitizer build and the GPU compile check (presets debug, offload-gpus)"
        OFF)
 set(GYRO_SCENARIOS_TESTS_FLAGS "" CACHE STRING
-    "Compile flags added for scenarios/ and tests/ only (preset debug: -O0, see CMakePresets.json)")
+    "Compile flags added for scenarios/ and tests/ only (presets debug and offload-host: -O0)")
 option(GYRO_FUZZ "Build the libFuzzer targets (clang; everything instrumented, ASan + UBSan)" OFF)
 option(GYRO_BUILD_TESTS "Build the test suite" ON)
 option(GYRO_LBM_ONLY "Build only core + lbm + the benchmark (offload compile checks)" OFF)
