@@ -73,6 +73,7 @@ inline int min_of(int a, int b) { return a < b ? a : b; }
 template <class L>
 struct Sponge {
   int thickness = 1;
+  float inv_thickness = 1.0f;  // 1 / thickness
   float strength = 0.0f;
   int skip[6] = {0, 0, 0, 0, 0, 0};
   float feq[L::Q] = {};  // feq(ρ∞, u∞), computed once per step
@@ -81,13 +82,17 @@ struct Sponge {
   float rho_inf = 1.0f;
 
   /// Relaxation rate at cell (i, j, k), 0 beyond the layer (the six minima are written out: a local
-  /// array of the distances keeps GCC 12 from vectorizing the bulk loop).
+  /// array of the distances keeps GCC 12 from vectorizing the bulk loop). The row's own minima (j, k)
+  /// come first, so that the vector loop along the row takes only the two in i per cell.
   float rate(const Grid& g, int i, int j, int k) const {
     int d = thickness;
-    d = min_of(d, i + skip[0]), d = min_of(d, g.nx - 1 - i + skip[1]);
     d = min_of(d, j + skip[2]), d = min_of(d, g.ny - 1 - j + skip[3]);
     d = min_of(d, k + skip[4]), d = min_of(d, g.nz - 1 - k + skip[5]);
-    const float r = float(thickness - d) / float(thickness);
+    d = min_of(d, i + skip[0]), d = min_of(d, g.nx - 1 - i + skip[1]);
+    // a product by the reciprocal, not a quotient: a division per cell in the bulk loop (the thickness
+    // is known at run time only); the same bits wherever the thickness is a power of two (4 in the
+    // flights)
+    const float r = float(thickness - d) * inv_thickness;
     return strength * r * r;
   }
 

@@ -114,6 +114,7 @@ Sponge<L> Solver<L, B>::sponge(const OpenFaces& open) const {
   // the faces that absorb, with this step's inflow/outflow choice of the far-field faces
   Sponge<L> b;
   b.thickness = std::max(cfg_.sponge_cells, 1);
+  b.inv_thickness = 1.0f / float(b.thickness);
   b.strength = cfg_.sponge_cells > 0 ? float(cfg_.sponge_strength) : 0.0f;
   const Index beyond = std::max({grid_.nx, grid_.ny, grid_.nz}) + b.thickness;
   for (int a = 0; a < 6; ++a) {
