@@ -263,7 +263,7 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool as_json) {
   // cells (the bulk work the frame does, its ground's solid rows skipped: issue 3's measure); and the
   // boundary parts' own time against the frame's bulk pass
   struct FrameCost {
-    double ratio = 0, over_fluid = 0, fluid = 1, parts[4] = {0, 0, 0, 0}, boundary = 0;
+    double ratio = 0, over_fluid = 0, fluid = 1, parts[4] = {0, 0, 0, 0};
     int rounds = 0;
   };
   // the sponge's own cost: per round, the frame with it against the frame without it
@@ -272,29 +272,26 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool as_json) {
   std::map<std::string, FrameCost> cost;
   for (std::size_t a = 0; a < rows.size(); ++a) {
     if (rows[a].pair == 0 || rows[a].setup != "periodic_forced") continue;
+    const BenchRow *with = nullptr, *without = nullptr;
     for (std::size_t b = a + 1; b < rows.size() && rows[b].pair == rows[a].pair; ++b) {
       const BenchRow& fr = rows[b];
+      if (fr.setup == "aircraft_frame") with = &fr;
+      if (fr.setup == "frame_no_sponge") without = &fr;
       FrameCost& c = cost[fr.setup];
       c.ratio += rows[a].mlups / fr.mlups;
       c.over_fluid += rows[a].mlups / fr.mlups / fr.fluid_fraction;
       c.fluid = fr.fluid_fraction;
       c.parts[0] += fr.face_prepass, c.parts[1] += fr.link_prepass, c.parts[2] += fr.special,
           c.parts[3] += fr.setters;
-      c.boundary += fr.boundary_fraction();
       ++c.rounds;
-    }
-    const BenchRow *with = nullptr, *without = nullptr;
-    for (std::size_t b = a + 1; b < rows.size() && rows[b].pair == rows[a].pair; ++b) {
-      if (rows[b].setup == "aircraft_frame") with = &rows[b];
-      if (rows[b].setup == "frame_no_sponge") without = &rows[b];
     }
     if (with && without) sponge_ratio += without->mlups / with->mlups, ++sponge_rounds;
   }
   for (const auto& [setup, c] : cost) {
     const char* what = setup == "aircraft_frame" ? "far field with sponge + moving ground"
                                                  : "far field without sponge + moving ground";
-    double parts[4];
-    for (int p = 0; p < 4; ++p) parts[p] = c.parts[p] * 100.0 / c.rounds;
+    double parts[4], total = 0;  // total: BenchRow::boundary_fraction's sum, of the means
+    for (int p = 0; p < 4; ++p) parts[p] = c.parts[p] * 100.0 / c.rounds, total += parts[p];
     s += core::fmt(
         "{} ({}): step time {:+.1f} % against the periodic step with the same uniform force ({} rounds; "
         "the bulk loop skips its ground's solid rows)\n",
@@ -307,7 +304,7 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool as_json) {
         "{}: boundary parts take {:.1f} % of its bulk pass (face pre-pass {:.1f}, wall links {:.1f}, "
         "special list {:.1f}, set_frame + set_ground {:.1f}; not counted, as they run inside the bulk "
         "pass: the open x-end cells, the x faces' state off their edges and the sponge)\n",
-        setup, c.boundary * 100.0 / c.rounds, parts[0], parts[1], parts[2], parts[3]);
+        setup, total, parts[0], parts[1], parts[2], parts[3]);
   }
   if (sponge_rounds > 0)
     s +=
