@@ -78,70 +78,168 @@ inline void equilibrium(float drho, float ux, float uy, float uz, float (&feq)[L
   for (int i = 0; i < L::Q; ++i) feq[i] = equilibrium_at<L>(i, drho, ux, uy, uz, u2);
 }
 
+/// What the collision blends in at rate σ after relaxing the cell (the sponge layer, kernels.hpp
+/// Sponge): nothing; the far field's equilibrium feq(ρ∞, u∞); or feq(ρ∞, j'/ρ∞), j' the cell's own
+/// post-collision momentum, which damps the density and the non-equilibrium part and keeps j'.
+enum class Blend { None, FarField, Momentum };
+
+/// The blend's target, set once per step: ρ∞ for both, and for FarField the moments of feq(ρ∞, u∞)
+/// that the collision uses (collide).
+struct BlendTarget {
+  float rho = 1.0f, inv_rho = 1.0f;  // ρ∞, 1/ρ∞
+  float s = 0.0f;                     // δρ∞ − 1.5 ρ∞ u∞²
+  float t[6] = {};                    // ρ∞ u∞ u∞: xx, yy, zz, xy, xz, yz
+  float j[3] = {};                    // ρ∞ u∞
+
+  static BlendTarget far_field(float rho, float ux, float uy, float uz) {
+    BlendTarget b;
+    b.rho = rho, b.inv_rho = 1.0f / rho;
+    const float u[3] = {ux, uy, uz};
+    for (int a = 0; a < 3; ++a) b.j[a] = rho * u[a];
+    b.t[0] = b.j[0] * ux, b.t[1] = b.j[1] * uy, b.t[2] = b.j[2] * uz;
+    b.t[3] = b.j[0] * uy, b.t[4] = b.j[0] * uz, b.t[5] = b.j[1] * uz;
+    b.s = (rho - 1.0f) - 1.5f * (b.t[0] + b.t[1] + b.t[2]);
+    return b;
+  }
+};
+
+/// w (s + 4.5 c c : T) for a direction c with components in {−1, 0, 1}, T = (xx, yy, zz, xy, xz, yz):
+/// the even part of a shifted second-order equilibrium whose second moment is T. Folded like cdot
+/// once the population loop is unrolled; the terms are scaled by constants (4.5 w, 9 w) so that the
+/// directions of one weight share them.
+inline float even_part(int cx, int cy, int cz, float w, float s, const float (&t)[6]) {
+  const int c[3] = {cx, cy, cz};
+  float r = w * s;
+  for (int a = 0; a < 3; ++a)
+    if (c[a] != 0) r += (4.5f * w) * t[a];
+  const int pa[3] = {0, 0, 1}, pb[3] = {1, 2, 2};
+  for (int m = 0; m < 3; ++m) {
+    const int cc = c[pa[m]] * c[pb[m]];
+    if (cc > 0) r += (9.0f * w) * t[3 + m];
+    if (cc < 0) r -= (9.0f * w) * t[3 + m];
+  }
+  return r;
+}
+
 /// Collide in place. fx, fy, fz: total force density on the cell (uniform + sparse). The velocity
-/// used is the Guo-shifted one, u = (Σ c f + F/2)/ρ [Guo02 eq. 20]. The equilibrium is computed on
-/// the fly, pair by pair, and never held as an array: with 19–27 populations live, a second array
-/// would spill the vector registers (measured: 2000 spill moves in the D3Q19 kernel).
-/// Force = false drops the Guo terms at compile time (with a zero force they would still cost their
-/// arithmetic: IEEE products by 0.0f are not removable).
-/// BGK is the TRT update with ω− = ω+ [Gin08]: the pair's even and odd parts then relax at one rate,
-/// fs_i += ω (feq_i − fs_i), and the Guo terms add up to BGK's. One kernel for both halves the
-/// solver's compiled variants (each is a template instance of every bulk, row-end and special
-/// kernel) and the solver's compile time (D3Q19 115 → 49 s, D3Q27 181 → 93 s, 2026-12-21). The
-/// separate BGK loop it replaced was no faster than TRT without LES (BGK/TRT step 0.96–1.02 at 96³);
-/// with LES it was 5–6 % faster, which BGK gives up: ω− is computed per cell and not used.
-template <class L, bool Les, bool Force = true>
-GYRO_INLINE void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, float fy, float fz) {
+/// used is the Guo-shifted one, u = (Σ c f + F/2)/ρ [Guo02 eq. 20].
+/// TRT [Gin08]: ω+ relaxes the even part of each opposite pair (i, ī), ω− the odd part; BGK is
+/// ω− = ω+, and the Guo terms then add up to BGK's. One kernel for both halves the solver's
+/// compiled variants (each is a template instance of every bulk, row-end and special kernel) and
+/// its compile time (D3Q19 115 → 49 s, D3Q27 181 → 93 s, 2026-12-21); BGK gives up the 5–6 % a
+/// separate loop was faster with LES (ω− is computed per cell and not used).
+///
+/// The update is written in the pair's sum a = f_i + f_ī and difference b = f_i − f_ī, with what
+/// the equilibrium and the Guo source contribute gathered per cell into three moments [Guo02 eq. 4
+/// with Gin08's split]:
+///   f_i' = ½(1−ω+) a + w (s + 4.5 c c : T) + ½(1−ω−) b + 3 w c · V,   f_ī' the same with −b, −c·V,
+///   T = ω+ ρ u u + (1 − ω+/2)(u F + F u),  s = ω+ δρ − 1.5 tr T,  V = ω− j + F,
+/// and the rest population f_0' = (1−ω+) f_0 + w_0 s. That is the textbook update term by term
+/// (the Guo source's even part is 4.5 w c c : (u F + F u)(1 − ω+/2) − its trace, its odd part
+/// 3 w c · F (1 − ω−/2)), but the work per pair drops from about 17 operations (24 with the force)
+/// to 7–9, with or without the force: the force and the blend below cost O(1) per cell.
+/// The equilibrium is never held as an array: with 19–27 populations live, a second array would
+/// spill the vector registers (measured: 2000 spill moves in the D3Q19 kernel). Force = false drops
+/// the Guo terms at compile time (with a zero force they would still cost their arithmetic: IEEE
+/// products by 0.0f are not removable).
+///
+/// Blend (the sponge): the populations after the collision, f', are relaxed by σ towards a target
+/// g, f'' = (1 − σ) f' + σ g. Since g is an equilibrium, that is the same update with (1 − σ) on
+/// the rates' complements and the moments blended, s ← (1−σ) s + σ s_g, T ← (1−σ) T + σ T_g,
+/// V ← (1−σ) V + σ j_g: O(1) per cell instead of two operations per population. Momentum's target
+/// has j_g = j' = j + F (the post-collision momentum, Σ c f'), T_g = j_g j_g / ρ∞ and s_g =
+/// δρ∞ − 1.5 tr T_g. With σ = 0 it is the unblended update, to the last bit or so (the compiler may
+/// fuse the two versions' products into FMAs differently).
+template <class L, bool Les, bool Force = true, Blend B = Blend::None>
+GYRO_INLINE void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, float fy, float fz,
+                         float sigma = 0.0f, const BlendTarget& target = {}) {
   if constexpr (!Force) fx = fy = fz = 0.0f;
-  float drho, jx, jy, jz;
-  moments<L>(fs, drho, jx, jy, jz);
+  constexpr int P = (L::Q - 1) / 2;
+  float a[P], b[P];
+  GYRO_UNROLL
+  for (int k = 0; k < P; ++k) a[k] = fs[2 * k + 1] + fs[2 * k + 2], b[k] = fs[2 * k + 1] - fs[2 * k + 2];
+  float drho = fs[0], jx = 0.0f, jy = 0.0f, jz = 0.0f;
+  GYRO_UNROLL
+  for (int k = 0; k < P; ++k) {
+    const int i = 2 * k + 1;
+    drho += a[k];
+    accumulate(jx, L::cx(i), b[k]), accumulate(jy, L::cy(i), b[k]), accumulate(jz, L::cz(i), b[k]);
+  }
   const float rho = 1.0f + drho;
   const float inv_rho = 1.0f / rho;
-  const float ux = (jx + 0.5f * fx) * inv_rho, uy = (jy + 0.5f * fy) * inv_rho,
-              uz = (jz + 0.5f * fz) * inv_rho;
-  const float u2 = 1.5f * (ux * ux + uy * uy + uz * uz);
+  const float rux = jx + 0.5f * fx, ruy = jy + 0.5f * fy, ruz = jz + 0.5f * fz;  // ρ u
+  const float ux = rux * inv_rho, uy = ruy * inv_rho, uz = ruz * inv_rho;
 
   float omega = p.omega;
   if constexpr (Les) {
     // Π_neq = Σ c c (f − feq) = Σ c c fs − δρ c_s² I − ρ u u: the second-order equilibrium carries
     // exactly ρ c_s² I + ρ u u as its second moment, and the weight shift carries c_s² I [Hou96].
+    // c c is even: the pair sums carry it
     float pxx = 0, pyy = 0, pzz = 0, pxy = 0, pxz = 0, pyz = 0;
     GYRO_UNROLL
-    for (int i = 1; i < L::Q; ++i) {
+    for (int k = 0; k < P; ++k) {
+      const int i = 2 * k + 1;
       const int cx = L::cx(i), cy = L::cy(i), cz = L::cz(i);
-      accumulate(pxx, cx * cx, fs[i]), accumulate(pyy, cy * cy, fs[i]), accumulate(pzz, cz * cz, fs[i]);
-      accumulate(pxy, cx * cy, fs[i]), accumulate(pxz, cx * cz, fs[i]), accumulate(pyz, cy * cz, fs[i]);
+      accumulate(pxx, cx * cx, a[k]), accumulate(pyy, cy * cy, a[k]), accumulate(pzz, cz * cz, a[k]);
+      accumulate(pxy, cx * cy, a[k]), accumulate(pxz, cx * cz, a[k]), accumulate(pyz, cy * cz, a[k]);
     }
     const float iso = drho * (1.0f / 3.0f);
-    pxx -= iso + rho * ux * ux, pyy -= iso + rho * uy * uy, pzz -= iso + rho * uz * uz;
-    pxy -= rho * ux * uy, pxz -= rho * ux * uz, pyz -= rho * uy * uz;
+    pxx -= iso + rux * ux, pyy -= iso + ruy * uy, pzz -= iso + ruz * uz;
+    pxy -= rux * uy, pxz -= rux * uz, pyz -= ruy * uz;
     const float q = std::sqrt(pxx * pxx + pyy * pyy + pzz * pzz + 2.0f * (pxy * pxy + pxz * pxz + pyz * pyz));
     const float tau0 = 1.0f / p.omega;
     omega = 2.0f / (tau0 + std::sqrt(tau0 * tau0 + p.les_k * q * inv_rho));  // [Hou96]
   }
-  const float uf = Force ? ux * fx + uy * fy + uz * fz : 0.0f;
 
-  // TRT: ω+ acts on the even (symmetric) part, ω− on the odd part, with Λ fixed [Gin08]; BGK: ω− = ω+.
   const float om_p = omega;
   // a bitwise select: `p.bgk ? om_p : …` kept GCC 12 from vectorizing the bulk loop (5× slower)
   const float om_m =
       core::select_bits(core::mask_of(p.bgk), om_p, 1.0f / (p.trt_lambda / (1.0f / om_p - 0.5f) + 0.5f));
-  const float cf_p = 1.0f - 0.5f * om_p, cf_m = 1.0f - 0.5f * om_m;
-  const float feq0 = L::w(0) * (drho - rho * u2);
-  fs[0] += om_p * (feq0 - fs[0]);
-  if constexpr (Force) fs[0] -= cf_p * L::w(0) * 3.0f * uf;
-  GYRO_UNROLL
-  for (int i = 1; i < L::Q; i += 2) {
-    const float cu = cdot(L::cx(i), L::cy(i), L::cz(i), ux, uy, uz);
-    const float ep = L::w(i) * (drho + rho * (4.5f * cu * cu - u2)), em = L::w(i) * rho * 3.0f * cu;
-    const float fp = 0.5f * (fs[i] + fs[i + 1]), fm = 0.5f * (fs[i] - fs[i + 1]);
-    float dp = om_p * (ep - fp), dm = om_m * (em - fm);
-    if constexpr (Force) {
-      const float cF = cdot(L::cx(i), L::cy(i), L::cz(i), fx, fy, fz);
-      dp += cf_p * L::w(i) * (9.0f * cu * cF - 3.0f * uf), dm += cf_m * L::w(i) * 3.0f * cF;
+
+  // the moments the equilibrium and the source put into the pairs (see above)
+  float t[6] = {om_p * (rux * ux), om_p * (ruy * uy), om_p * (ruz * uz),
+                om_p * (rux * uy), om_p * (rux * uz), om_p * (ruy * uz)};
+  float v[3] = {om_m * jx, om_m * jy, om_m * jz};
+  if constexpr (Force) {
+    const float cf_p = 1.0f - 0.5f * om_p;
+    t[0] += cf_p * (2.0f * ux * fx), t[1] += cf_p * (2.0f * uy * fy), t[2] += cf_p * (2.0f * uz * fz);
+    t[3] += cf_p * (ux * fy + uy * fx), t[4] += cf_p * (ux * fz + uz * fx), t[5] += cf_p * (uy * fz + uz * fy);
+    v[0] += fx, v[1] += fy, v[2] += fz;
+  }
+  float s = om_p * drho - 1.5f * (t[0] + t[1] + t[2]);
+  float rest_p = 1.0f - om_p, rest_m = 1.0f - om_m;  // what of f's even and odd parts stays
+
+  if constexpr (B != Blend::None) {
+    const float stay = 1.0f - sigma;
+    float sg, tg[6], jg[3];
+    if constexpr (B == Blend::FarField) {
+      sg = target.s;
+      for (int m = 0; m < 6; ++m) tg[m] = target.t[m];
+      for (int m = 0; m < 3; ++m) jg[m] = target.j[m];
+    } else {
+      jg[0] = jx + fx, jg[1] = jy + fy, jg[2] = jz + fz;  // j' = Σ c f'
+      const float gx = jg[0] * target.inv_rho, gy = jg[1] * target.inv_rho, gz = jg[2] * target.inv_rho;
+      tg[0] = jg[0] * gx, tg[1] = jg[1] * gy, tg[2] = jg[2] * gz;
+      tg[3] = jg[0] * gy, tg[4] = jg[0] * gz, tg[5] = jg[1] * gz;
+      sg = (target.rho - 1.0f) - 1.5f * (tg[0] + tg[1] + tg[2]);
     }
-    fs[i] += dp + dm;
-    fs[i + 1] += dp - dm;
+    s = stay * s + sigma * sg;
+    for (int m = 0; m < 6; ++m) t[m] = stay * t[m] + sigma * tg[m];
+    for (int m = 0; m < 3; ++m) v[m] = stay * v[m] + sigma * jg[m];
+    rest_p *= stay, rest_m *= stay;
+  }
+
+  const float hp = 0.5f * rest_p, hm = 0.5f * rest_m;
+  fs[0] = rest_p * fs[0] + L::w(0) * s;
+  GYRO_UNROLL
+  for (int k = 0; k < P; ++k) {
+    const int i = 2 * k + 1;
+    const int cx = L::cx(i), cy = L::cy(i), cz = L::cz(i);
+    const float w = L::w(i);
+    const float even = hp * a[k] + even_part(cx, cy, cz, w, s, t);
+    const float odd = hm * b[k] + cdot(cx, cy, cz, (3.0f * w) * v[0], (3.0f * w) * v[1], (3.0f * w) * v[2]);
+    fs[i] = even + odd;
+    fs[i + 1] = even - odd;
   }
 }
 

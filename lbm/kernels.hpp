@@ -66,20 +66,20 @@ inline int min_of(int a, int b) { return a < b ? a : b; }
 /// Absorbing layer in front of the Outflow faces: it damps what leaves so that it does not reflect.
 /// With `sponge_inflow`, also in front of the Inflow faces, where it damps the checkerboard that the
 /// face's equilibrium populations (no non-equilibrium part) excite at τ near ½. Every sponge cell
-/// relaxes towards feq(ρ∞, u∞), or towards feq(ρ∞, j/ρ∞) with its own momentum j (relax); the
-/// rate, ramped quadratically from `strength` at the face to 0, follows from the cell's distance to
-/// the nearest face that absorbs in this step (one that does not is pushed `skip` cells away). Both
-/// the bulk and the special-cell kernels take it from here.
-template <class L>
+/// is relaxed after its collision towards feq(ρ∞, u∞), or towards feq(ρ∞, j/ρ∞) with its own momentum
+/// j (keep_momentum), at a rate ramped quadratically from `strength` at the face to 0; the rate
+/// follows from the cell's distance to the nearest face that absorbs in this step (one that does not
+/// is pushed `skip` cells away). Both the bulk and the special-cell kernels take it from here, and
+/// the collision blends the target in (collide's Blend: O(1) per cell, where relaxing the Q
+/// populations afterwards cost the flights' frame 20–30 % of its step, 2026-12-21).
 struct Sponge {
   int thickness = 1;
   float inv_thickness = 1.0f;  // 1 / thickness
   float strength = 0.0f;
   int skip[6] = {0, 0, 0, 0, 0, 0};
-  float feq[L::Q] = {};  // feq(ρ∞, u∞), computed once per step
+  BlendTarget target;  // ρ∞ and the moments of feq(ρ∞, u∞), set once per step
   // relax towards feq(ρ∞, j/ρ∞) with j the cell's own momentum instead (sponge_keeps_momentum)
   bool keep_momentum = false;
-  float rho_inf = 1.0f;
 
   /// Relaxation rate at cell (i, j, k), 0 beyond the layer (the six minima are written out: a local
   /// array of the distances keeps GCC 12 from vectorizing the bulk loop). The row's own minima (j, k)
@@ -94,36 +94,6 @@ struct Sponge {
     // flights)
     const float r = float(thickness - d) * inv_thickness;
     return strength * r * r;
-  }
-
-  /// Relax the post-collision populations fs by sigma towards the layer's target: feq(ρ∞, u∞), or
-  /// with Keep feq(ρ∞, j/ρ∞), j = Σ c f the cell's own momentum, so that the populations' momentum
-  /// is unchanged and only the density and the non-equilibrium part are damped. Keep is a template
-  /// argument, not a branch: a branch on keep_momentum kept GCC 12 from vectorizing the row-end
-  /// loops (RowEndStep::rows), and a blend of the two targets computed per cell made the flights'
-  /// frame 3–4 % slower (2026-12-18). The per-cell target is computed population by population.
-  template <bool Keep>
-  GYRO_INLINE void relax(float sigma, float (&fs)[L::Q]) const {
-    if constexpr (!Keep) {
-      GYRO_UNROLL
-      for (int q = 0; q < L::Q; ++q) fs[q] += sigma * (feq[q] - fs[q]);
-    } else {
-      float drho, jx, jy, jz;
-      moments<L>(fs, drho, jx, jy, jz);
-      const float inv = 1.0f / rho_inf;
-      const float ux = jx * inv, uy = jy * inv, uz = jz * inv;
-      const float u2 = 1.5f * (ux * ux + uy * uy + uz * uz);
-      GYRO_UNROLL
-      for (int q = 0; q < L::Q; ++q)
-        fs[q] += sigma * (equilibrium_at<L>(q, rho_inf - 1.0f, ux, uy, uz, u2) - fs[q]);
-    }
-  }
-  /// The same with the choice made at run time (the scalar special-cell kernel).
-  GYRO_INLINE void relax(float sigma, float (&fs)[L::Q]) const {
-    if (keep_momentum)
-      relax<true>(sigma, fs);
-    else
-      relax<false>(sigma, fs);
   }
 };
 
@@ -247,9 +217,9 @@ GYRO_INLINE void load_cell(const float* f, Index N, Index n, Neighbours<L> nb, f
 /// Three variants, to keep the number of kernels (and the solver's compile time) down: the lean one
 /// for a case with no uniform force and no sponge; Force, with the uniform force (Guo terms); and
 /// Force with Sponged, the one the flights take on the cells near their far-field faces: cells whose
-/// only flag is the sponge bit are relaxed here after the collision, as SpecialStep relaxes them
-/// (same rate, same target), branch-free, sigma = 0 outside the layer; Keep picks the sponge's
-/// momentum-keeping target (Sponge::relax). Sponged runs on every cell of a case with a sponge.
+/// only flag is the sponge bit are relaxed here in their collision, as SpecialStep relaxes them
+/// (same rate, same target: collide's Blend), branch-free, sigma = 0 outside the layer; Keep picks
+/// the sponge's momentum-keeping target. Sponged runs on every cell of a case with a sponge.
 /// From 2026-12-18 to 2026-12-20 it ran only on the stretches of each row that hold sponge cells and
 /// the Force variant on the rest of the row: that was cheaper on a quiet Intel machine, but on the
 /// AMD machines since, the split rows made the aircraft frame's step 3–19 % slower than whole rows
@@ -261,7 +231,7 @@ struct BulkStep {
   const Flag* flags;
   Grid g;
   CollisionParams p;
-  Sponge<L> sponge;
+  Sponge sponge;
 
   GYRO_INLINE void operator()(int i, int j, int k) const { update(i, j, k, g.ox, -g.ox, kNoFlags); }
   /// A lane of the host's row blocks (core::detail::row_in_blocks): the cell where `on`, else its
@@ -287,14 +257,16 @@ struct BulkStep {
     load(n, nb, fs);
     GYRO_UNROLL
     for (int q = 0; q < L::Q; ++q) in[q] = fs[q];
-    collide<L, Les, Force>(fs, p, p.force[0], p.force[1], p.force[2]);
     const Flag fl = flags[n];
     if constexpr (Sponged) {
       // the mask is a product, not a conditional: GCC does not if-convert (speculate) float
       // arithmetic under -ftrapping-math, and the branch would keep the loop from vectorizing. Nor
       // float(bool): GCC 12 makes it a branch too; the bit as an integer 0 or 1 converts branch-free
       const float sigma = sponge.rate(g, i, j, k) * float(int(fl & kSponge) / int(kSponge));
-      sponge.template relax<Keep>(sigma, fs);
+      constexpr Blend blend = Keep ? Blend::Momentum : Blend::FarField;
+      collide<L, Les, Force, blend>(fs, p, p.force[0], p.force[1], p.force[2], sigma, sponge.target);
+    } else {
+      collide<L, Les, Force>(fs, p, p.force[0], p.force[1], p.force[2]);
     }
     // near-solid cells too: their wall populations are in place (LinkPrepass). A skipped cell stores
     // back what it loaded: in esoteric pull its slots are its own, no other cell of the pass touches
@@ -568,7 +540,7 @@ struct SpecialStep {
   Grid g;
   CollisionParams p;
   OpenFaces open;
-  Sponge<L> sponge;
+  Sponge sponge;
   SparseForces sparse;
 
   void operator()(Index m) const {
@@ -601,11 +573,12 @@ struct SpecialStep {
       }
       fx += sx, fy += sy, fz += sz;
     }
-    collide<L, Les>(fs, p, fx, fy, fz);
-
-    if (fl & kSponge) {
-      sponge.relax(sponge.rate(g, i, j, k), fs);
-    }
+    if (!(fl & kSponge))
+      collide<L, Les>(fs, p, fx, fy, fz);
+    else if (sponge.keep_momentum)
+      collide<L, Les, true, Blend::Momentum>(fs, p, fx, fy, fz, sponge.rate(g, i, j, k), sponge.target);
+    else
+      collide<L, Les, true, Blend::FarField>(fs, p, fx, fy, fz, sponge.rate(g, i, j, k), sponge.target);
     write_cell<L, Odd>(f, g, i, j, k, fs);
   }
 };

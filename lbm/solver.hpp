@@ -188,7 +188,7 @@ class Solver {
   void macroscopic_into(const Index* cells, Index count, float* out) const;
   void add_sparse_half_force(const Index* cells, std::vector<Macro>& out) const;
   OpenFaces open_faces() const;
-  Sponge<L> sponge(const OpenFaces& open) const;
+  Sponge sponge(const OpenFaces& open) const;
   /// The populations that come back from the walls put in place (LinkPrepass) if the state, the
   /// geometry or a wall's motion changed since: every step and readout goes through here first.
   void refresh_links() const;

@@ -110,9 +110,9 @@ OpenFaces Solver<L, B>::open_faces() const {
 }
 
 template <class L, class B>
-Sponge<L> Solver<L, B>::sponge(const OpenFaces& open) const {
+Sponge Solver<L, B>::sponge(const OpenFaces& open) const {
   // the faces that absorb, with this step's inflow/outflow choice of the far-field faces
-  Sponge<L> b;
+  Sponge b;
   b.thickness = std::max(cfg_.sponge_cells, 1);
   b.inv_thickness = 1.0f / float(b.thickness);
   b.strength = cfg_.sponge_cells > 0 ? float(cfg_.sponge_strength) : 0.0f;
@@ -122,9 +122,8 @@ Sponge<L> Solver<L, B>::sponge(const OpenFaces& open) const {
                          (cfg_.sponge_inflow && open.kind[a] == int(FaceKind::Inflow));
     b.skip[a] = absorbs ? 0 : int(beyond);
   }
-  equilibrium<L>(open.rho_inf - 1.0f, open.u_inf[0], open.u_inf[1], open.u_inf[2], b.feq);
+  b.target = BlendTarget::far_field(open.rho_inf, open.u_inf[0], open.u_inf[1], open.u_inf[2]);
   b.keep_momentum = cfg_.sponge_keeps_momentum;
-  b.rho_inf = open.rho_inf;
   return b;
 }
 
@@ -717,7 +716,7 @@ void Solver<L, B>::step() {
   profile_.face_prepass += since(t0);
 
   const SparseForces sparse{forced_cells_.data(), forced_values_.data(), forced_count_};
-  const Sponge<L> sp = sponge(open);
+  const Sponge sp = sponge(open);
   const Index* special = special_.data();
   const Index* forced = forced_cells_.data();
   const Index n_special = special_count_, n_forced = forced_count_;

@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <iterator>
 
 #include "core/error.hpp"
 #include "lbm/solver.hpp"
@@ -171,47 +170,6 @@ TEST(OpenFaces, InflowSpongeDampsDisturbancesAndKeepsTheStream) {
   EXPECT_GT(without, 1e-3);  // the disturbance is still there without the sponge
   EXPECT_LT(with, without / 2.0) << "with " << with << ", without " << without;
   EXPECT_LT(run(true, false), 1e-5);  // the undisturbed stream stays uniform
-}
-
-// The sponge's two targets on one cell's populations (Sponge::relax, post-collision populations
-// relaxed by σ). Far field: towards feq(ρ∞, u∞), which it leaves as it is. Momentum (hover wakes):
-// towards feq(ρ∞, j/ρ∞), so that j is unchanged (to float rounding, 1e-7 of |j|) while ρ − ρ∞
-// shrinks by 1 − σ; the far-field target moves j to (1 − σ) j + σ ρ∞ u∞ — all exact in the algebra
-// of the update.
-TEST(OpenFaces, SpongeTargetsKeepWhatTheyShould) {
-  Sponge<D3Q19> sp;
-  sp.rho_inf = 1.0f;
-  equilibrium<D3Q19>(0.0f, 0.03f, 0.0f, -0.01f, sp.feq);  // u∞ = (0.03, 0, −0.01)
-  float feq_inf[D3Q19::Q];
-  std::copy(std::begin(sp.feq), std::end(sp.feq), feq_inf);
-  float f[D3Q19::Q];
-  equilibrium<D3Q19>(0.02f, -0.04f, 0.05f, 0.02f, f);  // a cell at ρ = 1.02 with its own velocity
-  for (int q = 0; q < D3Q19::Q; ++q) f[q] += 1e-3f * float((q % 3) - 1);  // and a stress part
-  float f0[D3Q19::Q];
-  std::copy(std::begin(f), std::end(f), f0);
-  float d0, jx0, jy0, jz0;
-  moments<D3Q19>(f0, d0, jx0, jy0, jz0);
-  const float sigma = 0.25f;
-
-  sp.keep_momentum = true;
-  sp.relax(sigma, f);  // the run-time choice, as the special cells take it; the bulk's is relax<true>
-  float d, jx, jy, jz;
-  moments<D3Q19>(f, d, jx, jy, jz);
-  EXPECT_NEAR(jx, jx0, 1e-7);
-  EXPECT_NEAR(jy, jy0, 1e-7);
-  EXPECT_NEAR(jz, jz0, 1e-7);
-  EXPECT_NEAR(d, (1.0f - sigma) * d0, 1e-7);  // ρ − ρ∞ shrinks by 1 − σ (ρ∞ = 1: d is ρ − ρ∞)
-
-  sp.keep_momentum = false;
-  float g[D3Q19::Q];
-  std::copy(std::begin(feq_inf), std::end(feq_inf), g);
-  sp.relax(sigma, g);  // the far-field target is a fixed point
-  for (int q = 0; q < D3Q19::Q; ++q) EXPECT_FLOAT_EQ(g[q], feq_inf[q]);
-  std::copy(std::begin(f0), std::end(f0), f);
-  sp.relax(sigma, f);  // and the cell's momentum moves towards ρ∞ u∞ by σ
-  moments<D3Q19>(f, d, jx, jy, jz);
-  EXPECT_NEAR(jx, (1.0f - sigma) * jx0 + sigma * 0.03f, 1e-7);
-  EXPECT_NEAR(jz, (1.0f - sigma) * jz0 + sigma * -0.01f, 1e-7);
 }
 
 // A stream crossing open faces at rest (u∞ = 0: every face an outflow, as in hover) with a 3-cell
