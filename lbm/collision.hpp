@@ -87,9 +87,9 @@ enum class Blend { None, FarField, Momentum };
 /// that the collision uses (collide).
 struct BlendTarget {
   float rho = 1.0f, inv_rho = 1.0f;  // ρ∞, 1/ρ∞
-  float s = 0.0f;                     // δρ∞ − 1.5 ρ∞ u∞²
-  float t[6] = {};                    // ρ∞ u∞ u∞: xx, yy, zz, xy, xz, yz
-  float j[3] = {};                    // ρ∞ u∞
+  float s = 0.0f;                    // δρ∞ − 1.5 ρ∞ u∞²
+  float t[6] = {};                   // ρ∞ u∞ u∞: xx, yy, zz, xy, xz, yz
+  float j[3] = {};                   // ρ∞ u∞
 
   static BlendTarget far_field(float rho, float ux, float uy, float uz) {
     BlendTarget b;
@@ -136,8 +136,9 @@ inline float even_part(int cx, int cy, int cz, float w, float s, const float (&t
 ///   T = ω+ ρ u u + (1 − ω+/2)(u F + F u),  s = ω+ δρ − 1.5 tr T,  V = ω− j + F,
 /// and the rest population f_0' = (1−ω+) f_0 + w_0 s. That is the textbook update term by term
 /// (the Guo source's even part is 4.5 w c c : (u F + F u)(1 − ω+/2) − its trace, its odd part
-/// 3 w c · F (1 − ω−/2)), but the work per pair drops from about 17 operations (24 with the force)
-/// to 7–9, with or without the force: the force and the blend below cost O(1) per cell.
+/// 3 w c · F (1 − ω−/2)), but the work per pair drops from about 17 operations (24 with the force;
+/// counted in the source) to 7–9, with or without the force: the force and the blend below cost
+/// O(1) per cell (measured: docs/BENCHMARKS.md, "The collision by pairs, the sponge blended in").
 /// The equilibrium is never held as an array: with 19–27 populations live, a second array would
 /// spill the vector registers (measured: 2000 spill moves in the D3Q19 kernel). Force = false drops
 /// the Guo terms at compile time (with a zero force they would still cost their arithmetic: IEEE
@@ -203,7 +204,8 @@ GYRO_INLINE void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, 
   if constexpr (Force) {
     const float cf_p = 1.0f - 0.5f * om_p;
     t[0] += cf_p * (2.0f * ux * fx), t[1] += cf_p * (2.0f * uy * fy), t[2] += cf_p * (2.0f * uz * fz);
-    t[3] += cf_p * (ux * fy + uy * fx), t[4] += cf_p * (ux * fz + uz * fx), t[5] += cf_p * (uy * fz + uz * fy);
+    t[3] += cf_p * (ux * fy + uy * fx), t[4] += cf_p * (ux * fz + uz * fx);
+    t[5] += cf_p * (uy * fz + uz * fy);
     v[0] += fx, v[1] += fy, v[2] += fz;
   }
   float s = om_p * drho - 1.5f * (t[0] + t[1] + t[2]);
