@@ -149,8 +149,8 @@ inline float even_part(int cx, int cy, int cz, float w, float s, const float (&t
 /// the rates' complements and the moments blended, s ← (1−σ) s + σ s_g, T ← (1−σ) T + σ T_g,
 /// V ← (1−σ) V + σ j_g: O(1) per cell instead of two operations per population. Momentum's target
 /// has j_g = j' = j + F (the post-collision momentum, Σ c f'), T_g = j_g j_g / ρ∞ and s_g =
-/// δρ∞ − 1.5 tr T_g. With σ = 0 it is the unblended update, to the last bit or so (the compiler may
-/// fuse the two versions' products into FMAs differently).
+/// δρ∞ − 1.5 tr T_g. With σ = 0 it is the unblended update to an ulp of the population's terms (the
+/// compiler may fuse the two versions' products into FMAs differently).
 template <class L, bool Les, bool Force = true, Blend B = Blend::None>
 GYRO_INLINE void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, float fy, float fz,
                          float sigma = 0.0f, const BlendTarget& target = {}) {

@@ -71,7 +71,7 @@ inline int min_of(int a, int b) { return a < b ? a : b; }
 /// follows from the cell's distance to the nearest face that absorbs in this step (one that does not
 /// is pushed `skip` cells away). Both the bulk and the special-cell kernels take it from here, and
 /// the collision blends the target in (collide's Blend: O(1) per cell, where relaxing the Q
-/// populations afterwards cost the flights' frame 20–30 % of its step, 2026-12-21).
+/// populations afterwards cost the flights' frame 16–33 % of its step, 2026-12-21).
 struct Sponge {
   int thickness = 1;
   float inv_thickness = 1.0f;  // 1 / thickness

@@ -123,7 +123,8 @@ void relax_after(const float (&fs)[L::Q], double sigma, double rho_inf, const do
 // both targets, with the uniform force and with LES. Tolerance as above: float round-off on
 // populations of order 0.05, a few dozen operations each, with a margin. With σ = 0 the blend must
 // give the unblended collision's values, to a few roundings (1e-8: the ulp of 0.05 is 3.7e-9; the
-// compiler may fuse the two versions' products into FMAs differently, measured 1 ulp).
+// compiler may fuse the two versions' products into FMAs differently: measured up to 7e-10 in D3Q19
+// and 1.5e-9 in D3Q27, an ulp of the terms of order 0.01 that make up a population).
 TYPED_TEST(CollisionTest, SpongeBlendIsTheCollisionThenTheRelaxation) {
   using L = TypeParam;
   const double u_inf[3] = {0.03, 0.0, -0.01};
