@@ -83,6 +83,15 @@ inline void equilibrium(float drho, float ux, float uy, float uz, float (&feq)[L
 /// post-collision momentum, which damps the density and the non-equilibrium part and keeps j'.
 enum class Blend { None, FarField, Momentum };
 
+/// The moments of the shifted equilibrium feq(ρ, u) that the collision uses (collide), from δρ = ρ − 1,
+/// the momentum j = ρ u and u: T = j u (xx, yy, zz, xy, xz, yz) and s = δρ − 1.5 tr T.
+inline void equilibrium_moments(float drho, const float (&j)[3], const float (&u)[3], float& s,
+                                float (&t)[6]) {
+  t[0] = j[0] * u[0], t[1] = j[1] * u[1], t[2] = j[2] * u[2];
+  t[3] = j[0] * u[1], t[4] = j[0] * u[2], t[5] = j[1] * u[2];
+  s = drho - 1.5f * (t[0] + t[1] + t[2]);
+}
+
 /// The blend's target, set once per step: ρ∞ for both, and for FarField the moments of feq(ρ∞, u∞)
 /// that the collision uses (collide).
 struct BlendTarget {
@@ -96,9 +105,7 @@ struct BlendTarget {
     b.rho = rho, b.inv_rho = 1.0f / rho;
     const float u[3] = {ux, uy, uz};
     for (int a = 0; a < 3; ++a) b.j[a] = rho * u[a];
-    b.t[0] = b.j[0] * ux, b.t[1] = b.j[1] * uy, b.t[2] = b.j[2] * uz;
-    b.t[3] = b.j[0] * uy, b.t[4] = b.j[0] * uz, b.t[5] = b.j[1] * uz;
-    b.s = (rho - 1.0f) - 1.5f * (b.t[0] + b.t[1] + b.t[2]);
+    equilibrium_moments(rho - 1.0f, b.j, u, b.s, b.t);
     return b;
   }
 };
@@ -220,10 +227,8 @@ GYRO_INLINE void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, 
       for (int m = 0; m < 3; ++m) jg[m] = target.j[m];
     } else {
       jg[0] = jx + fx, jg[1] = jy + fy, jg[2] = jz + fz;  // j' = Σ c f'
-      const float gx = jg[0] * target.inv_rho, gy = jg[1] * target.inv_rho, gz = jg[2] * target.inv_rho;
-      tg[0] = jg[0] * gx, tg[1] = jg[1] * gy, tg[2] = jg[2] * gz;
-      tg[3] = jg[0] * gy, tg[4] = jg[0] * gz, tg[5] = jg[1] * gz;
-      sg = (target.rho - 1.0f) - 1.5f * (tg[0] + tg[1] + tg[2]);
+      const float ug[3] = {jg[0] * target.inv_rho, jg[1] * target.inv_rho, jg[2] * target.inv_rho};
+      equilibrium_moments(target.rho - 1.0f, jg, ug, sg, tg);
     }
     s = stay * s + sigma * sg;
     for (int m = 0; m < 6; ++m) t[m] = stay * t[m] + sigma * tg[m];

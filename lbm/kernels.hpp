@@ -573,12 +573,15 @@ struct SpecialStep {
       }
       fx += sx, fy += sy, fz += sz;
     }
-    if (!(fl & kSponge))
+    if (!(fl & kSponge)) {
       collide<L, Les>(fs, p, fx, fy, fz);
-    else if (sponge.keep_momentum)
-      collide<L, Les, true, Blend::Momentum>(fs, p, fx, fy, fz, sponge.rate(g, i, j, k), sponge.target);
-    else
-      collide<L, Les, true, Blend::FarField>(fs, p, fx, fy, fz, sponge.rate(g, i, j, k), sponge.target);
+    } else {
+      const float sigma = sponge.rate(g, i, j, k);
+      if (sponge.keep_momentum)
+        collide<L, Les, true, Blend::Momentum>(fs, p, fx, fy, fz, sigma, sponge.target);
+      else
+        collide<L, Les, true, Blend::FarField>(fs, p, fx, fy, fz, sigma, sponge.target);
+    }
     write_cell<L, Odd>(f, g, i, j, k, fs);
   }
 };

@@ -25,6 +25,15 @@ void random_cell(unsigned seed, float (&fs)[L::Q]) {
   for (int i = 0; i < L::Q; ++i) fs[i] = L::w(i) * d(gen) * 5.0f;
 }
 
+/// The shifted second-order equilibrium of population i in double: w (ρ (1 + 3 c·u + 4.5 (c·u)² −
+/// 1.5 u²) − 1).
+template <class L>
+double textbook_feq(int i, double rho, const double (&u)[3]) {
+  const double cu = L::cx(i) * u[0] + L::cy(i) * u[1] + L::cz(i) * u[2];
+  const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+  return L::w(i) * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * uu) - L::w(i);
+}
+
 /// The textbook BGK update with Guo forcing, in double [Guo02 eqs. 4, 20]:
 /// f_i += ω (feq_i − f_i) + (1 − ω/2) w_i (3 (c_i − u)·F + 9 (c_i·u)(c_i·F)), u = (Σ c f + F/2)/ρ.
 template <class L>
@@ -36,11 +45,11 @@ void textbook_bgk(const float (&fs)[L::Q], double omega, const double (&F)[3], d
   }
   double u[3];
   for (int a = 0; a < 3; ++a) u[a] = (j[a] + 0.5 * F[a]) / rho;
-  const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2], uF = u[0] * F[0] + u[1] * F[1] + u[2] * F[2];
+  const double uF = u[0] * F[0] + u[1] * F[1] + u[2] * F[2];
   for (int i = 0; i < L::Q; ++i) {
     const double cu = L::cx(i) * u[0] + L::cy(i) * u[1] + L::cz(i) * u[2];
     const double cF = L::cx(i) * F[0] + L::cy(i) * F[1] + L::cz(i) * F[2];
-    const double feq = L::w(i) * rho * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * uu) - L::w(i);  // shifted
+    const double feq = textbook_feq<L>(i, rho, u);
     out[i] =
         fs[i] + omega * (feq - fs[i]) + (1.0 - 0.5 * omega) * L::w(i) * (3.0 * (cF - uF) + 9.0 * cu * cF);
   }
@@ -108,12 +117,7 @@ void relax_after(const float (&fs)[L::Q], double sigma, double rho_inf, const do
       j[0] += L::cx(i) * double(fs[i]), j[1] += L::cy(i) * double(fs[i]), j[2] += L::cz(i) * double(fs[i]);
     for (int a = 0; a < 3; ++a) u[a] = j[a] / rho_inf;
   }
-  const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-  for (int i = 0; i < L::Q; ++i) {
-    const double cu = L::cx(i) * u[0] + L::cy(i) * u[1] + L::cz(i) * u[2];
-    const double g = L::w(i) * rho_inf * (1.0 + 3.0 * cu + 4.5 * cu * cu - 1.5 * uu) - L::w(i);  // shifted
-    out[i] = fs[i] + sigma * (g - fs[i]);
-  }
+  for (int i = 0; i < L::Q; ++i) out[i] = fs[i] + sigma * (textbook_feq<L>(i, rho_inf, u) - fs[i]);
 }
 
 }  // namespace
