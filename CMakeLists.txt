@@ -21,6 +21,8 @@ option(GYRO_FEW_KERNELS
        OFF)
 set(GYRO_SCENARIOS_TESTS_FLAGS "" CACHE STRING
     "Compile flags added for scenarios/ and tests/ only (presets debug and offload-host: -O0)")
+set(GYRO_TESTS_FLAGS "" CACHE STRING
+    "Compile flags added for tests/ only, after GYRO_SCENARIOS_TESTS_FLAGS (preset release: -O1)")
 option(GYRO_FUZZ "Build the libFuzzer targets (clang; everything instrumented, ASan + UBSan)" OFF)
 option(GYRO_BUILD_TESTS "Build the test suite" ON)
 option(GYRO_LBM_ONLY "Build only core + lbm + the benchmark (offload compile checks)" OFF)

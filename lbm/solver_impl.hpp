@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <type_traits>
 #include <utility>
 
 #include "core/archive.hpp"
@@ -49,6 +50,17 @@ inline constexpr bool kFewKernels = true;
 #else
 inline constexpr bool kFewKernels = false;
 #endif
+#if defined(GYRO_OFFLOAD)
+inline constexpr bool kOffloadBuild = true;
+#else
+inline constexpr bool kOffloadBuild = false;
+#endif
+/// The 6 variants for backend B. In an offload build the host solver is only the reference that the
+/// host-against-device test compares with (HostDevice.*, LES, sponge and force on: one of the 6), and
+/// its 16 variants are compiled and tested by every other build; with 6 its file compiled in about
+/// half the time (offload-host, 2026-12-21).
+template <class B>
+inline constexpr bool kFewKernelsFor = kFewKernels || (kOffloadBuild && std::is_same_v<B, core::Host>);
 }  // namespace detail
 using detail::with_flag;
 using detail::with_parity;
@@ -69,7 +81,7 @@ template <class L, class B>
 template <class Fn>
 void Solver<L, B>::dispatch(bool odd, Fn&& fn) const {
   // BGK and TRT share the kernels (collide: BGK is TRT with ω− = ω+, CollisionParams::bgk)
-  if constexpr (detail::kFewKernels) {
+  if constexpr (detail::kFewKernelsFor<B>) {
     with_parity(odd, [&]<bool Odd>() { fn.template operator()<true, Odd>(); });
   } else {
     with_flag(cfg_.smagorinsky_c > 0.0,
@@ -736,11 +748,11 @@ void Solver<L, B>::step() {
         core::for_each_cell_with_row_ends(
             backend, box, bulk, RowEndStep<L, Les, Odd, true, true, Keep>{bulk, open, row_types, x_rows});
       });
-    } else if (has_force || detail::kFewKernels) {
+    } else if (has_force || detail::kFewKernelsFor<B>) {
       const BulkStep<L, Les, Odd, true> bulk{f, flags, g, p, {}};
       core::for_each_cell_with_row_ends(backend, box, bulk,
                                         RowEndStep<L, Les, Odd, true>{bulk, open, row_types, x_rows});
-    } else if constexpr (!detail::kFewKernels) {
+    } else if constexpr (!detail::kFewKernelsFor<B>) {
       const BulkStep<L, Les, Odd, false> bulk{f, flags, g, p, {}};
       core::for_each_cell_with_row_ends(backend, box, bulk,
                                         RowEndStep<L, Les, Odd, false>{bulk, open, row_types, x_rows});

@@ -1,6 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# GYRO_TESTS_FLAGS: the tests' own code spends little time (their time is in the libraries' loops,
+# which keep the build type's flags), so the release preset compiles it at -O1.
+separate_arguments(_gyro_tests_flags UNIX_COMMAND "${GYRO_TESTS_FLAGS}")
+add_compile_options(${_gyro_tests_flags})
+
 # `unit_tests` and `validation_tests` build only what `ctest -L unit` and `-L validation` run (the
 # sanitizer and offload-host stages of CI build just those, not the slow tests and benchmarks).
 add_custom_target(unit_tests)
