@@ -188,14 +188,14 @@ std::vector<BenchRow> run_bench(const BenchOptions& o) {
       }
   // Cost of the aircraft frame (far-field faces, with and without their sponge, moving ground,
   // per-step frame updates) against the periodic box with the same uniform force: D3Q19 at 128^3 (or
-  // the nearest size asked for) on the most threads, in three interleaved rounds so that drift of the
-  // shared machine hits all three alike.
+  // the nearest size asked for) on the most threads, in interleaved rounds so that drift of the
+  // shared machine hits all three alike (options.frame_rounds rounds).
   if (o.frame_overhead && !o.sizes.empty()) {
     int size = o.sizes.front();
     for (int n : o.sizes)
       if (std::abs(n - 128) < std::abs(size - 128)) size = n;
     const int t = *std::max_element(o.threads.begin(), o.threads.end());
-    for (int pair = 0; pair < 3; ++pair)
+    for (int pair = 0; pair < o.frame_rounds; ++pair)
       for (Setup setup : {Setup::PeriodicForced, Setup::Frame, Setup::FrameNoSponge}) {
         BenchRow r = bench_one<lbm::D3Q19>(size, t, bandwidth[t], o.min_seconds, setup);
         r.pair = pair + 1;
@@ -220,6 +220,17 @@ std::vector<BenchRow> run_bench(const BenchOptions& o) {
     r.fraction_of_update_limit = r.mlups * 1e6 / (r.update_bandwidth_gb_s * 1e9 / r.bytes_per_cell);
   }
   return rows;
+}
+
+RoundSpread round_spread(std::vector<double> v) {
+  RoundSpread r;
+  r.rounds = int(v.size());
+  if (v.empty()) return r;
+  std::sort(v.begin(), v.end());
+  const std::size_t h = v.size() / 2;
+  r.median = v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+  r.low = v.front(), r.high = v.back();
+  return r;
 }
 
 std::string format_bench(const std::vector<BenchRow>& rows, bool as_json) {
@@ -258,17 +269,16 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool as_json) {
         r.lattice, r.setup, r.cells, r.threads, r.mlups, r.bytes_per_cell, r.bandwidth_gb_s,
         r.bandwidth_gb_s * 1e3 / r.bytes_per_cell, r.fraction_of_limit, r.update_bandwidth_gb_s,
         r.fraction_of_update_limit, r.special_fraction);
-  // the frame's cost, for each frame setup: mean over the rounds of (frame time / forced periodic
-  // time) − 1 per step; the same against the forced periodic step scaled to the frame's non-solid
-  // cells (the bulk work the frame does, its ground's solid rows skipped: issue 3's measure); and the
-  // boundary parts' own time against the frame's bulk pass
+  // the frame's cost, for each frame setup, per round: (frame time / forced periodic time) − 1 per
+  // step; the same against the forced periodic step scaled to the frame's non-solid cells (the bulk
+  // work the frame does, its ground's solid rows skipped: issue 3's measure); and the boundary parts'
+  // own time against the frame's bulk pass (their means)
   struct FrameCost {
-    double ratio = 0, over_fluid = 0, fluid = 1, parts[4] = {0, 0, 0, 0};
-    int rounds = 0;
+    std::vector<double> ratio, over_fluid;
+    double fluid = 1, parts[4] = {0, 0, 0, 0};
   };
   // the sponge's own cost: per round, the frame with it against the frame without it
-  double sponge_ratio = 0;
-  int sponge_rounds = 0;
+  std::vector<double> sponge_ratio;
   std::map<std::string, FrameCost> cost;
   for (std::size_t a = 0; a < rows.size(); ++a) {
     if (rows[a].pair == 0 || rows[a].setup != "periodic_forced") continue;
@@ -278,38 +288,43 @@ std::string format_bench(const std::vector<BenchRow>& rows, bool as_json) {
       if (fr.setup == "aircraft_frame") with = &fr;
       if (fr.setup == "frame_no_sponge") without = &fr;
       FrameCost& c = cost[fr.setup];
-      c.ratio += rows[a].mlups / fr.mlups;
-      c.over_fluid += rows[a].mlups / fr.mlups / fr.fluid_fraction;
+      c.ratio.push_back(rows[a].mlups / fr.mlups - 1.0);
+      c.over_fluid.push_back(rows[a].mlups / fr.mlups / fr.fluid_fraction - 1.0);
       c.fluid = fr.fluid_fraction;
       c.parts[0] += fr.face_prepass, c.parts[1] += fr.link_prepass, c.parts[2] += fr.special,
           c.parts[3] += fr.setters;
-      ++c.rounds;
     }
-    if (with && without) sponge_ratio += without->mlups / with->mlups, ++sponge_rounds;
+    if (with && without) sponge_ratio.push_back(without->mlups / with->mlups - 1.0);
   }
+  // "+x % (median of n rounds, lo … hi)" of the relative changes v
+  const auto summary = [](std::vector<double> v) {
+    const RoundSpread m = round_spread(std::move(v));
+    return core::fmt("{:+.1f} % (median of {} round{}, {:+.1f} … {:+.1f})", 100 * m.median, m.rounds,
+                     m.rounds == 1 ? "" : "s", 100 * m.low, 100 * m.high);
+  };
   for (const auto& [setup, c] : cost) {
     const char* what = setup == "aircraft_frame" ? "far field with sponge + moving ground"
                                                  : "far field without sponge + moving ground";
+    const double n = double(c.ratio.size());
     double parts[4], total = 0;  // total: BenchRow::boundary_fraction's sum, of the means
-    for (int p = 0; p < 4; ++p) parts[p] = c.parts[p] * 100.0 / c.rounds, total += parts[p];
+    for (int p = 0; p < 4; ++p) parts[p] = c.parts[p] * 100.0 / n, total += parts[p];
     s += core::fmt(
-        "{} ({}): step time {:+.1f} % against the periodic step with the same uniform force ({} rounds; "
-        "the bulk loop skips its ground's solid rows)\n",
-        setup, what, (c.ratio / c.rounds - 1.0) * 100.0, c.rounds);
+        "{} ({}): step time {} against the periodic step with the same uniform force (the bulk loop "
+        "skips its ground's solid rows)\n",
+        setup, what, summary(c.ratio));
     s += core::fmt(
-        "{}: boundary work (ground and far field) {:+.1f} % against the forced periodic step scaled to its "
+        "{}: boundary work (ground and far field) {} against the forced periodic step scaled to its "
         "{:.1f} % non-solid cells (all the frame does beyond their bulk update)\n",
-        setup, (c.over_fluid / c.rounds - 1.0) * 100.0, c.fluid * 100.0);
+        setup, summary(c.over_fluid), c.fluid * 100.0);
     s += core::fmt(
         "{}: boundary parts take {:.1f} % of its bulk pass (face pre-pass {:.1f}, wall links {:.1f}, "
         "special list {:.1f}, set_frame + set_ground {:.1f}; not counted, as they run inside the bulk "
         "pass: the open x-end cells, the x faces' state off their edges and the sponge)\n",
         setup, total, parts[0], parts[1], parts[2], parts[3]);
   }
-  if (sponge_rounds > 0)
-    s +=
-        core::fmt("the sponge alone: aircraft_frame's step {:+.1f} % against frame_no_sponge's ({} rounds)\n",
-                  (sponge_ratio / sponge_rounds - 1.0) * 100.0, sponge_rounds);
+  if (!sponge_ratio.empty())
+    s += core::fmt("the sponge alone: aircraft_frame's step {} against frame_no_sponge's\n",
+                   summary(sponge_ratio));
   return s;
 }
 

@@ -12,6 +12,7 @@ struct BenchOptions {
   std::vector<int> threads{1, 2};
   double min_seconds = 1.0;    // time each case for at least this long
   bool frame_overhead = true;  // also time the aircraft frame against the periodic box (D3Q19)
+  int frame_rounds = 3;        // interleaved rounds of it (the shared machine drifts between them)
   bool json = false;
 };
 
@@ -20,7 +21,7 @@ struct BenchRow {
   // "periodic", "periodic_forced" (the frame rounds' reference), "aircraft_frame" (with its sponge)
   // or "frame_no_sponge" (the same frame, its optional sponge off)
   std::string setup;
-  int pair = 0;  // 1…3 for the interleaved frame-overhead rounds, 0 otherwise
+  int pair = 0;  // 1 … frame_rounds for the interleaved frame-overhead rounds, 0 otherwise
   long cells;
   int threads;
   double mlups;
@@ -50,7 +51,15 @@ double measure_copy_bandwidth_gb_s(int threads);
 double measure_update_bandwidth_gb_s(int threads);
 
 std::vector<BenchRow> run_bench(const BenchOptions& options);
-/// Human-readable table or JSON (one object with "rows"), as options.json says.
+/// Median, lowest and highest of per-round values (all 0 for none).
+struct RoundSpread {
+  double median = 0, low = 0, high = 0;
+  int rounds = 0;
+};
+RoundSpread round_spread(std::vector<double> values);
+/// Human-readable table or JSON (one object with "rows"), as options.json says. The table's summary
+/// gives the frame's costs per round as the median over the rounds, with their range: on a shared
+/// machine single rounds stray by tens of per cent (docs/BENCHMARKS.md), and a mean follows them.
 std::string format_bench(const std::vector<BenchRow>& rows, bool as_json);
 
 }  // namespace gyro::scenarios

@@ -115,6 +115,8 @@ int main(int argc, char** argv) {
   bench->add_option("--threads", threads, "thread counts, comma separated");
   bench->add_option("--lattices", lattices, "D3Q19,D3Q27");
   bench->add_option("--min-seconds", bo.min_seconds, "time per case");
+  bench->add_option("--frame-rounds", bo.frame_rounds,
+                    "interleaved rounds of the aircraft-frame cost (its summary: medians), default 3");
   bench->add_option("--output", bench_out, "also write the JSON to this file");
   bench->add_flag("--json", bo.json, "machine-readable output");
   bool no_actuator = false, actuator_only = false;
@@ -185,6 +187,8 @@ int main(int argc, char** argv) {
       }
       for (int s : bo.sizes)
         if (s < 8 || s > 512) throw core::ConfigError(core::fmt("bench: --sizes {}; allowed: 8 … 512", s));
+      if (bo.frame_rounds < 1 || bo.frame_rounds > 100)
+        throw core::ConfigError(core::fmt("bench: --frame-rounds {}; allowed: 1 … 100", bo.frame_rounds));
       for (int t : bo.threads)
         if (t < 1 || t > 1024)
           throw core::ConfigError(core::fmt("bench: --threads {}; allowed: 1 … 1024", t));

@@ -63,7 +63,7 @@ gyro_test(dynamics_validation_test validation dynamics/rigid_body_test.cpp)
 gyro_test(render_test unit render/render_test.cpp render/vtk_test.cpp)
 gyro_test(scenarios_test unit scenarios/params_test.cpp scenarios/cli_test.cpp scenarios/flight_test.cpp
           scenarios/frames_test.cpp scenarios/metrics_test.cpp scenarios/tailplane_test.cpp
-          scenarios/volume_test.cpp scenarios/reliability_test.cpp)
+          scenarios/volume_test.cpp scenarios/reliability_test.cpp scenarios/bench_test.cpp)
 target_compile_definitions(scenarios_test PRIVATE GYRO_TEST_BAD_TOML="${PROJECT_SOURCE_DIR}/tests/scenarios/data/bad.toml")
 target_compile_definitions(scenarios_test PRIVATE GYROSIM_EXE="$<TARGET_FILE:gyrosim>"
                                                   GYRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
