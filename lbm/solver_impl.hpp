@@ -57,8 +57,8 @@ inline constexpr bool kOffloadBuild = false;
 #endif
 /// The 6 variants for backend B. In an offload build the host solver is only the reference that the
 /// host-against-device test compares with (HostDevice.*, LES, sponge and force on: one of the 6), and
-/// its 16 variants are compiled and tested by every other build; with 6 its file compiled in about
-/// half the time (offload-host, 2026-12-21).
+/// its 16 variants are compiled and tested by every other build; with 6 its file compiled in 22 s of
+/// CPU instead of 36 s (clang, offload-host, 2026-12-21).
 template <class B>
 inline constexpr bool kFewKernelsFor = kFewKernels || (kOffloadBuild && std::is_same_v<B, core::Host>);
 }  // namespace detail
