@@ -50,17 +50,13 @@ inline constexpr bool kFewKernels = true;
 #else
 inline constexpr bool kFewKernels = false;
 #endif
-#if defined(GYRO_OFFLOAD)
-inline constexpr bool kOffloadBuild = true;
-#else
-inline constexpr bool kOffloadBuild = false;
-#endif
-/// The 6 variants for backend B. In an offload build the host solver is only the reference that the
-/// host-against-device test compares with (HostDevice.*, LES, sponge and force on: one of the 6), and
-/// its 16 variants are compiled and tested by every other build; with 6 its file compiled in 22 s of
-/// CPU instead of 36 s (clang, offload-host, 2026-12-21).
+/// The 6 variants for backend B, and for a backend that is not the build's default: in an offload
+/// build the host solver is only the reference that the host-against-device test compares with
+/// (HostDevice.*, LES, sponge and force on: one of the 6), and its 16 variants are compiled and
+/// tested by every other build; with 6 its file compiled in 22 s of CPU instead of 36 s (clang,
+/// offload-host, 2026-12-21).
 template <class B>
-inline constexpr bool kFewKernelsFor = kFewKernels || (kOffloadBuild && std::is_same_v<B, core::Host>);
+inline constexpr bool kFewKernelsFor = kFewKernels || !std::is_same_v<B, core::DefaultBackend>;
 }  // namespace detail
 using detail::with_flag;
 using detail::with_parity;
