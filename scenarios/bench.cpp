@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "core/backend.hpp"
@@ -93,77 +94,123 @@ const char* setup_name(Setup s) {
   return "?";
 }
 
+/// One benchmark case: a solver set up as `setup` says, stepped in timed turns (advance) so that
+/// several cases can take turns step by step in one round.
+template <class L>
+class BenchCase {
+ public:
+  BenchCase(int size, Setup setup) : setup_(setup), size_(size), solver_(config(size, setup)) {
+    if (setup == Setup::PeriodicForced)
+      solver_.set_uniform_force({-kFrameAcceleration, 0, 0});  // −ρ∞ a, ρ∞ = 1
+    if (frame()) solver_.set_ground(z0(), {-0.05, 0, 0});
+    solver_.initialize_uniform(1.0, {0.05, 0.02, 0.01});
+    advance(2);  // first touch, warm caches
+    solver_.reset_profile();
+    stepping_ = setters_ = 0, steps_ = 0;
+  }
+
+  /// n steps, each after set_frame + set_ground in a frame setup, timed.
+  void advance(long n) {
+    const auto t0 = Clock::now();
+    for (long k = 0; k < n; ++k) {
+      if (frame()) {
+        const auto ts = Clock::now();
+        const long t = solver_.step_count();
+        const double u = -0.05 - kFrameAcceleration * double(t);  // slowly accelerating
+        solver_.set_frame({u, 0, 0}, {kFrameAcceleration, 0, 0});
+        solver_.set_ground(z0() - 1e-4 * double(t), {u, 0, 0});  // slowly climbing
+        setters_ += std::chrono::duration<double>(Clock::now() - ts).count();
+      }
+      solver_.step();
+    }
+    stepping_ += std::chrono::duration<double>(Clock::now() - t0).count();
+    steps_ += n;
+  }
+  double seconds() const { return stepping_; }
+  long steps() const { return steps_; }
+
+  BenchRow row(int threads, double bandwidth) const {
+    solver_.check_health();
+    BenchRow r;
+    r.lattice = L::name;
+    r.setup = setup_name(setup_);
+    r.cells = long(solver_.grid().n_cells);
+    r.threads = threads;
+    r.steps = steps_;
+    r.mlups = double(r.cells) * double(steps_) / stepping_ * 1e-6;
+    r.bytes_per_cell = double(L::Q) * 2.0 * sizeof(float) + double(sizeof(lbm::Flag));
+    r.bandwidth_gb_s = bandwidth;
+    r.fraction_of_limit = r.mlups * 1e6 / (bandwidth * 1e9 / r.bytes_per_cell);
+    r.special_fraction = double(solver_.special_cell_count()) / double(r.cells);
+    if (frame()) {
+      long solid = 0;
+      for (int k = 0; k < size_; ++k)
+        for (int j = 0; j < size_; ++j)
+          for (int i = 0; i < size_; ++i) solid += solver_.is_solid(i, j, k);
+      r.fluid_fraction = 1.0 - double(solid) / double(r.cells);
+      const lbm::StepProfile& p = solver_.profile();
+      r.face_prepass = p.face_prepass / p.bulk, r.link_prepass = p.link_prepass / p.bulk;
+      r.special = p.special / p.bulk, r.setters = setters_ / p.bulk;
+    }
+    return r;
+  }
+
+ private:
+  bool frame() const { return setup_ == Setup::Frame || setup_ == Setup::FrameNoSponge; }
+  double z0() const { return 0.3 * size_ + 0.25; }
+  static lbm::SolverConfig config(int size, Setup setup) {
+    lbm::SolverConfig cfg;
+    cfg.extent = {size, size, size};
+    cfg.tau = 0.6;
+    cfg.collision = lbm::CollisionKind::Trt;
+    cfg.watchdog_every = 0;
+    if (setup == Setup::Frame || setup == Setup::FrameNoSponge) {
+      cfg.faces.fill(lbm::FaceKind::FarField);
+      cfg.u_inf = {-0.05, 0.0, 0.0};
+      if (setup == Setup::Frame) {
+        cfg.sponge_cells = 4;
+        cfg.sponge_inflow = true;
+      }
+    }
+    return cfg;
+  }
+
+  Setup setup_;
+  int size_;
+  lbm::Solver<L> solver_;
+  double stepping_ = 0, setters_ = 0;
+  long steps_ = 0;
+};
+
+/// One case alone, for at least min_seconds and 4 steps.
 template <class L>
 BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, Setup setup) {
-  const bool frame = setup == Setup::Frame || setup == Setup::FrameNoSponge;
   omp_set_num_threads(threads);
-  lbm::SolverConfig cfg;
-  cfg.extent = {size, size, size};
-  cfg.tau = 0.6;
-  cfg.collision = lbm::CollisionKind::Trt;
-  cfg.watchdog_every = 0;
-  if (frame) {
-    cfg.faces.fill(lbm::FaceKind::FarField);
-    cfg.u_inf = {-0.05, 0.0, 0.0};
-    if (setup == Setup::Frame) {
-      cfg.sponge_cells = 4;
-      cfg.sponge_inflow = true;
-    }
-  }
-  lbm::Solver<L> s(cfg);
-  // the frame's force −ρ∞ a, with ρ∞ = 1
-  if (setup == Setup::PeriodicForced) s.set_uniform_force({-kFrameAcceleration, 0, 0});
-  const double z0 = 0.3 * size + 0.25;
-  if (frame) s.set_ground(z0, {-0.05, 0, 0});
-  s.initialize_uniform(1.0, {0.05, 0.02, 0.01});
-  double setters = 0;
-  auto advance = [&](long n) {
-    for (long k = 0; k < n; ++k) {
-      if (frame) {
-        const auto t0 = Clock::now();
-        const long t = s.step_count();
-        const double u = -0.05 - kFrameAcceleration * double(t);  // slowly accelerating
-        s.set_frame({u, 0, 0}, {kFrameAcceleration, 0, 0});
-        s.set_ground(z0 - 1e-4 * double(t), {u, 0, 0});  // slowly climbing
-        setters += std::chrono::duration<double>(Clock::now() - t0).count();
-      }
-      s.step();
-    }
+  BenchCase<L> c(size, setup);
+  while (c.seconds() < min_seconds || c.steps() < 4) c.advance(2);
+  return c.row(threads, bandwidth);
+}
+
+/// One frame round: the forced periodic box and the two frames alive together and stepped in turn,
+/// two steps each per turn (both parities alike), the first of them rotating from turn to turn, until
+/// each has run min_seconds and 4 steps. The host's drift from second to second then hits the three
+/// alike: timed one after the other, for a second each, single rounds strayed by tens of per cent
+/// (2026-12-21: the sponge's own cost −15 … +42 % in five rounds of one process).
+std::vector<BenchRow> frame_round(int size, int threads, double bandwidth, double min_seconds) {
+  omp_set_num_threads(threads);
+  const Setup setups[3] = {Setup::PeriodicForced, Setup::Frame, Setup::FrameNoSponge};
+  std::vector<std::unique_ptr<BenchCase<lbm::D3Q19>>> cases;
+  for (Setup s : setups) cases.push_back(std::make_unique<BenchCase<lbm::D3Q19>>(size, s));
+  const auto done = [&] {
+    for (const auto& c : cases)
+      if (c->seconds() < min_seconds || c->steps() < 4) return false;
+    return true;
   };
-  advance(2);  // first touch, warm caches
-  s.reset_profile();
-  setters = 0;
-  long steps = 0;
-  const auto t0 = Clock::now();
-  double wall = 0;
-  while (wall < min_seconds || steps < 4) {
-    advance(2);
-    steps += 2;
-    wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  }
-  s.check_health();
-  BenchRow r;
-  r.lattice = L::name;
-  r.setup = setup_name(setup);
-  r.cells = long(s.grid().n_cells);
-  r.threads = threads;
-  r.steps = steps;
-  r.mlups = double(r.cells) * double(steps) / wall * 1e-6;
-  r.bytes_per_cell = double(L::Q) * 2.0 * sizeof(float) + double(sizeof(lbm::Flag));
-  r.bandwidth_gb_s = bandwidth;
-  r.fraction_of_limit = r.mlups * 1e6 / (bandwidth * 1e9 / r.bytes_per_cell);
-  r.special_fraction = double(s.special_cell_count()) / double(r.cells);
-  if (frame) {
-    long solid = 0;
-    for (int k = 0; k < size; ++k)
-      for (int j = 0; j < size; ++j)
-        for (int i = 0; i < size; ++i) solid += s.is_solid(i, j, k);
-    r.fluid_fraction = 1.0 - double(solid) / double(r.cells);
-    const lbm::StepProfile& p = s.profile();
-    r.face_prepass = p.face_prepass / p.bulk, r.link_prepass = p.link_prepass / p.bulk;
-    r.special = p.special / p.bulk, r.setters = setters / p.bulk;
-  }
-  return r;
+  for (std::size_t turn = 0; !done(); ++turn)
+    for (std::size_t k = 0; k < cases.size(); ++k) cases[(turn + k) % cases.size()]->advance(2);
+  std::vector<BenchRow> rows;
+  for (const auto& c : cases) rows.push_back(c->row(threads, bandwidth));
+  return rows;
 }
 
 }  // namespace
@@ -188,16 +235,15 @@ std::vector<BenchRow> run_bench(const BenchOptions& o) {
       }
   // Cost of the aircraft frame (far-field faces, with and without their sponge, moving ground,
   // per-step frame updates) against the periodic box with the same uniform force: D3Q19 at 128^3 (or
-  // the nearest size asked for) on the most threads, in interleaved rounds so that drift of the
-  // shared machine hits all three alike (options.frame_rounds rounds).
+  // the nearest size asked for) on the most threads, options.frame_rounds rounds, the three stepped
+  // in turn within each (frame_round).
   if (o.frame_overhead && !o.sizes.empty()) {
     int size = o.sizes.front();
     for (int n : o.sizes)
       if (std::abs(n - 128) < std::abs(size - 128)) size = n;
     const int t = *std::max_element(o.threads.begin(), o.threads.end());
     for (int pair = 0; pair < o.frame_rounds; ++pair)
-      for (Setup setup : {Setup::PeriodicForced, Setup::Frame, Setup::FrameNoSponge}) {
-        BenchRow r = bench_one<lbm::D3Q19>(size, t, bandwidth[t], o.min_seconds, setup);
+      for (BenchRow& r : frame_round(size, t, bandwidth[t], o.min_seconds)) {
         r.pair = pair + 1;
         core::log_info("bench: frame round {}: D3Q19 {}^3 {} {:.1f} MLUPS", pair + 1, size, r.setup, r.mlups);
         rows.push_back(r);

@@ -12,7 +12,7 @@ struct BenchOptions {
   std::vector<int> threads{1, 2};
   double min_seconds = 1.0;    // time each case for at least this long
   bool frame_overhead = true;  // also time the aircraft frame against the periodic box (D3Q19)
-  int frame_rounds = 3;        // interleaved rounds of it (the shared machine drifts between them)
+  int frame_rounds = 3;        // rounds of it, its three cases stepped in turn within each
   bool json = false;
 };
 

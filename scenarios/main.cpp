@@ -115,8 +115,9 @@ int main(int argc, char** argv) {
   bench->add_option("--threads", threads, "thread counts, comma separated");
   bench->add_option("--lattices", lattices, "D3Q19,D3Q27");
   bench->add_option("--min-seconds", bo.min_seconds, "time per case");
-  bench->add_option("--frame-rounds", bo.frame_rounds,
-                    "interleaved rounds of the aircraft-frame cost (its summary: medians), default 3");
+  bench->add_option(
+      "--frame-rounds", bo.frame_rounds,
+      "rounds of the aircraft-frame cost, its cases stepped in turn (summary: medians), default 3");
   bench->add_option("--output", bench_out, "also write the JSON to this file");
   bench->add_flag("--json", bo.json, "machine-readable output");
   bool no_actuator = false, actuator_only = false;
