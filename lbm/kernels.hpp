@@ -358,46 +358,68 @@ struct RowEndStep {
   /// does not vectorize conditional ones (see BulkStep::update).
   template <bool Mixed>
   void open_row(int face, int j, int k) const {
+    if (open.profile) {
+      open_row<Mixed, true>(face, j, k);
+    } else {
+      open_row<Mixed, false>(face, j, k);
+    }
+  }
+  template <bool Mixed, bool Profile>
+  void open_row(int face, int j, int k) const {
     const Grid& g = bulk.g;
     const Neighbours<L> nb = row_neighbours<L>(g, j, k, g.ox, -g.ox);
     // the face plane's index of cell (i, j, k) is i + row
     const Index row = open.offset[face] + (face < 4 ? Index(g.nx) * k : Index(g.nx) * j);
     const float* st = open.state + 4 * row;
-    const float* pr = open.profile ? open.profile + 3 * row : nullptr;
+    const float* pr = Profile ? open.profile + 3 * row : nullptr;
     const OpenTerms t = open_terms(face);
     const Index base = g.linear(0, j, k);
 #pragma omp simd
     for (int i = 1; i < g.nx - 1; ++i) {
       const Index n = base + i;
-      put_open(n, nb, st + 4 * i, pr, i, t, 0u - unsigned(!Mixed || flag_type(bulk.flags[n]) == kOpen));
+      put_open<Profile>(n, nb, st + 4 * i, pr, i, t,
+                        0u - unsigned(!Mixed || flag_type(bulk.flags[n]) == kOpen));
     }
   }
 
   /// What an open cell of face `face` takes from its face state, resolved once per face: Inflow ρ
   /// from the state and u = u∞ (+ profile); Outflow ρ∞ and u from the state (+ F/2ρ∞); Equilibrium
   /// ρ∞, u∞ (+ profile). As factors 0 or 1, so that the loops that use them (put_open) vectorize.
+  /// With ρ∞ and u∞ in it: the loops read them from this local copy, not from the functor, whose
+  /// float members GCC must assume the loop's float stores may change (it then reloads them in every
+  /// iteration and does not vectorize the loop: "latch block not empty").
   struct OpenTerms {
     float take_rho, take_u, fx, fy, fz;
+    float rho_inf, ux, uy, uz;
   };
   OpenTerms open_terms(int face) const {
     const int kind = open.kind[face];
     const float half = 0.5f / open.rho_inf;
-    return {kind == int(FaceKind::Inflow) ? 1.0f : 0.0f, kind == int(FaceKind::Outflow) ? 1.0f : 0.0f,
-            bulk.p.force[0] * half, bulk.p.force[1] * half, bulk.p.force[2] * half};
+    return {kind == int(FaceKind::Inflow) ? 1.0f : 0.0f,
+            kind == int(FaceKind::Outflow) ? 1.0f : 0.0f,
+            bulk.p.force[0] * half,
+            bulk.p.force[1] * half,
+            bulk.p.force[2] * half,
+            open.rho_inf,
+            open.u_inf[0],
+            open.u_inf[1],
+            open.u_inf[2]};
   }
 
-  /// Open cell n, its neighbours nb, its face state s (4 floats) and its profile pr[3m …] (pr null:
-  /// none; the loop's index m, not a pointer of its own, so that the test on pr stays invariant):
-  /// its face's equilibrium written as write_cell writes it where `keep` is all ones; elsewhere its
-  /// slots keep what they hold (the stores stay unconditional: GCC 12 does not vectorize
-  /// conditional ones, see BulkStep::update).
+  /// Open cell n, its neighbours nb, its face state s (4 floats) and, with Profile, its profile
+  /// pr[3m …] (the loop's index m, not a pointer of its own): its face's equilibrium written as
+  /// write_cell writes it where `keep` is all ones; elsewhere its slots keep what they hold (the
+  /// stores stay unconditional: GCC 12 does not vectorize conditional ones, see BulkStep::update).
+  /// Profile is a template argument and not a test on pr: GCC 12 leaves the loop-invariant test in
+  /// the loop, and the loads under it keep the loop from vectorizing.
+  template <bool Profile>
   GYRO_INLINE void put_open(Index n, const Neighbours<L>& nb, const float* s, const float* pr, int m,
                             const OpenTerms& t, unsigned keep) const {
     const Index N = bulk.g.slot;
     float* f = bulk.f;
-    float ux = open.u_inf[0], uy = open.u_inf[1], uz = open.u_inf[2];
-    if (pr) ux += pr[3 * m], uy += pr[3 * m + 1], uz += pr[3 * m + 2];
-    const float rho = t.take_rho * s[0] + (1.0f - t.take_rho) * open.rho_inf;
+    float ux = t.ux, uy = t.uy, uz = t.uz;
+    if constexpr (Profile) ux += pr[3 * m], uy += pr[3 * m + 1], uz += pr[3 * m + 2];
+    const float rho = t.take_rho * s[0] + (1.0f - t.take_rho) * t.rho_inf;
     ux = t.take_u * (s[1] + t.fx) + (1.0f - t.take_u) * ux;
     uy = t.take_u * (s[2] + t.fy) + (1.0f - t.take_u) * uy;
     uz = t.take_u * (s[3] + t.fz) + (1.0f - t.take_u) * uz;
@@ -491,20 +513,30 @@ struct RowEndStep {
   /// solid) store back what their slots hold. The x neighbours are at n + xp and n + xm. Written one
   /// by one right after each row (end_cell), the two open cells of every far-field row made the
   /// x-faces-only frame at 64³ 1.10–1.15 times the forced periodic step; as vectors here 1.03–1.06
-  /// (docs/BENCHMARKS.md, 2026-12-20).
+  /// (docs/BENCHMARKS.md, 2026-12-20). On the AMD hosts since (-march=znver1) GCC 12 leaves this loop
+  /// scalar, its stores being a row apart (-fopt-info-vec, 2026-12-21), as it does the fluid x ends
+  /// of rows().
+  void open_x_end(int face, int j, int k, int n, Index xp, Index xm) const {
+    if (open.profile) {
+      open_x_end<true>(face, j, k, n, xp, xm);
+    } else {
+      open_x_end<false>(face, j, k, n, xp, xm);
+    }
+  }
+  template <bool Profile>
   void open_x_end(int face, int j, int k, int n, Index xp, Index xm) const {
     const Grid& g = bulk.g;
     const int i = face ? g.nx - 1 : 0;
     // the face plane's index of cell (i, j + r, k) is j + r + ny k
     const Index plane = open.offset[face] + j + Index(g.ny) * k;
     const float* st = open.state + 4 * plane;
-    const float* pr = open.profile ? open.profile + 3 * plane : nullptr;
+    const float* pr = Profile ? open.profile + 3 * plane : nullptr;
     const OpenTerms t = open_terms(face);
 #pragma omp simd
     for (int r = 0; r < n; ++r) {
       const Index c = g.linear(i, j + r, k);
-      put_open(c, row_neighbours<L>(g, j + r, k, xp, xm), st + 4 * r, pr, r, t,
-               0u - unsigned(flag_type(bulk.flags[c]) == kOpen));
+      put_open<Profile>(c, row_neighbours<L>(g, j + r, k, xp, xm), st + 4 * r, pr, r, t,
+                        0u - unsigned(flag_type(bulk.flags[c]) == kOpen));
     }
   }
 
