@@ -80,21 +80,33 @@ struct Sponge {
   BlendTarget target;  // ρ∞ and the moments of feq(ρ∞, u∞), set once per step
   // relax towards feq(ρ∞, j/ρ∞) with j the cell's own momentum instead (sponge_keeps_momentum)
   bool keep_momentum = false;
+  // the rates as a table, (thickness + 1) × nx values: rates[c nx + i] is rate_at(c, i), c a row's
+  // distance class (row_class). Set once per step by the solver (a device pointer on a device)
+  const float* rates = nullptr;
 
-  /// Relaxation rate at cell (i, j, k), 0 beyond the layer (the six minima are written out: a local
-  /// array of the distances keeps GCC 12 from vectorizing the bulk loop). The row's own minima (j, k)
-  /// come first, so that the vector loop along the row takes only the two in i per cell.
-  float rate(const Grid& g, int i, int j, int k) const {
+  /// The distance of row (j, k) to the nearest face that absorbs in this step among the y and z
+  /// faces, capped at the thickness: 0 … thickness (the six minima are written out: a local array
+  /// of the distances keeps GCC 12 from vectorizing the bulk loop).
+  int row_class(const Grid& g, int j, int k) const {
     int d = thickness;
     d = min_of(d, j + skip[2]), d = min_of(d, g.ny - 1 - j + skip[3]);
     d = min_of(d, k + skip[4]), d = min_of(d, g.nz - 1 - k + skip[5]);
-    d = min_of(d, i + skip[0]), d = min_of(d, g.nx - 1 - i + skip[1]);
-    // a product by the reciprocal, not a quotient: a division per cell in the bulk loop (the thickness
-    // is known at run time only); the same bits wherever the thickness is a power of two (4 in the
-    // flights)
+    return d;
+  }
+  /// Relaxation rate of cell i of a row of class c (nx cells), 0 beyond the layer: what the table
+  /// holds.
+  float rate_at(int nx, int c, int i) const {
+    int d = min_of(c, i + skip[0]);
+    d = min_of(d, nx - 1 - i + skip[1]);
+    // a product by the reciprocal, not a quotient (the same bits wherever the thickness is a power
+    // of two, 4 in the flights)
     const float r = float(thickness - d) * inv_thickness;
     return strength * r * r;
   }
+  /// Relaxation rate at cell (i, j, k), from the table: one load, contiguous along a row, where
+  /// computing it in the bulk loop took about 11 instructions per vector of 4 cells, nearly half of
+  /// what the sponge added to the bulk kernel (callgrind, 2026-12-21; docs/BENCHMARKS.md).
+  float rate(const Grid& g, int i, int j, int k) const { return rates[Index(row_class(g, j, k)) * g.nx + i]; }
 };
 
 /// Sorted sparse force list: cell indices and force density (3 floats each), lattice units.

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "core/error.hpp"
 #include "lbm/solver.hpp"
@@ -130,6 +131,35 @@ TEST(OpenFaces, PressurePulseLeavesTheDomain) {
   const double excess = s.total_mass() - double(s.grid().n_cells);
   EXPECT_GT(excess0, 1.0);
   EXPECT_LT(std::abs(excess), 0.02 * excess0);
+}
+
+// The sponge's rate from its table (Sponge::rates, (thickness + 1) × nx values filled from rate_at,
+// as Solver::sponge fills it): at every cell of a box, the quadratic ramp strength ((t − d)/t)² with
+// d the distance to the nearest face that absorbs (here x−, y+ and z−), capped at t, in double.
+// Tolerance 1e-7: the kernel's float ramp against double, rates of at most 0.2.
+TEST(OpenFaces, SpongeRateTableIsTheRampFromTheNearestAbsorbingFace) {
+  const Grid g = Grid::make({13, 9, 7});
+  Sponge sp;
+  sp.thickness = 3, sp.inv_thickness = 1.0f / 3.0f, sp.strength = 0.2f;
+  const int beyond = 13 + 3;
+  const bool absorbs[6] = {true, false, false, true, true, false};
+  for (int a = 0; a < 6; ++a) sp.skip[a] = absorbs[a] ? 0 : beyond;
+  std::vector<float> table(std::size_t(sp.thickness + 1) * std::size_t(g.nx));
+  for (int c = 0; c <= sp.thickness; ++c)
+    for (int i = 0; i < g.nx; ++i) table[std::size_t(c * g.nx + i)] = sp.rate_at(g.nx, c, i);
+  sp.rates = table.data();
+  double worst = 0;
+  int in_layer = 0;
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const int d = std::min({3, i, g.ny - 1 - j, k});
+        const double expected = 0.2 * std::pow((3.0 - d) / 3.0, 2);
+        in_layer += expected > 0;
+        worst = std::max(worst, std::abs(double(sp.rate(g, i, j, k)) - expected));
+      }
+  EXPECT_LT(worst, 1e-7);
+  EXPECT_GT(in_layer, 100);  // the layer is there: the cells within 2 of the three faces
 }
 
 // The sponge in front of an inflow face (sponge_inflow): a checkerboard disturbance of the stream
