@@ -80,8 +80,8 @@ struct Sponge {
   BlendTarget target;  // ρ∞ and the moments of feq(ρ∞, u∞), set once per step
   // relax towards feq(ρ∞, j/ρ∞) with j the cell's own momentum instead (sponge_keeps_momentum)
   bool keep_momentum = false;
-  // the rates as a table, (thickness + 1) × nx values: rates[c nx + i] is rate_at(c, i), c a row's
-  // distance class (row_class). Set once per step by the solver (a device pointer on a device)
+  // the rates as a table, (thickness + 1) × nx values: rates[c nx + i] is rate_at(nx, c, i), c a
+  // row's distance class (row_class). Set once per step by the solver (a device pointer on a device)
   const float* rates = nullptr;
 
   /// The distance of row (j, k) to the nearest face that absorbs in this step among the y and z
@@ -103,9 +103,9 @@ struct Sponge {
     const float r = float(thickness - d) * inv_thickness;
     return strength * r * r;
   }
-  /// Relaxation rate at cell (i, j, k), from the table: one load, contiguous along a row, where
-  /// computing it in the bulk loop took about 11 instructions per vector of 4 cells, nearly half of
-  /// what the sponge added to the bulk kernel (callgrind, 2026-12-21; docs/BENCHMARKS.md).
+  /// Relaxation rate at cell (i, j, k), from the table: one load, contiguous along a row. Computed
+  /// in the bulk loop (about 11 instructions per vector of 4 cells), it made the sponge add 11 % to
+  /// the bulk kernel's instructions; with the table 2 % (callgrind, 2026-12-21; docs/BENCHMARKS.md).
   float rate(const Grid& g, int i, int j, int k) const { return rates[Index(row_class(g, j, k)) * g.nx + i]; }
 };
 
