@@ -252,10 +252,10 @@ class Solver {
   core::Buffer<Index, B> face_rows_;  // the y and z faces' rows for FaceRowPrepass
   Index face_row_count_ = 0;
   core::Buffer<float, B> face_state_;
-  // the sponge's rate table (Sponge::rates) and its host copy: a cache of the configuration and the
-  // faces' inflow/outflow choice, refreshed by sponge()
+  // the sponge's rate table (Sponge::rates) and the x faces' skips it was made for: a cache of the
+  // configuration and the faces' inflow/outflow choice, refreshed by sponge()
   mutable core::Buffer<float, B> sponge_rates_;
-  mutable std::vector<float> sponge_rates_host_;
+  mutable std::array<int, 2> sponge_rates_key_{};
   core::Buffer<float, B> face_profile_;
   bool has_profile_ = false;
   std::array<Index, 6> face_offset_{};

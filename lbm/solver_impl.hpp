@@ -132,18 +132,19 @@ Sponge Solver<L, B>::sponge(const OpenFaces& open) const {
   }
   b.target = BlendTarget::far_field(open.rho_inf, open.u_inf[0], open.u_inf[1], open.u_inf[2]);
   b.keep_momentum = cfg_.sponge_keeps_momentum;
-  // the rate table: rebuilt on the host every step (a few hundred values), sent to the backend only
-  // when it changed (a far-field face that turns from inflow to outflow, a new strength)
-  const int nx = grid_.nx;
-  std::vector<float> rates(std::size_t(b.thickness + 1) * std::size_t(nx));
-  for (int c = 0; c <= b.thickness; ++c)
-    for (int i = 0; i < nx; ++i)
-      rates[std::size_t(c) * std::size_t(nx) + std::size_t(i)] = b.rate_at(nx, c, i);
-  if (rates != sponge_rates_host_) {
-    if (rates.size() != sponge_rates_host_.size())
+  // the rate table, rebuilt and sent to the backend only when what it depends on changed: the x
+  // faces' choice of inflow or outflow (their skip); thickness, strength and nx are the configuration's
+  const std::array<int, 2> key{b.skip[0], b.skip[1]};
+  if (sponge_rates_.size() == 0 || key != sponge_rates_key_) {
+    const int nx = grid_.nx;
+    std::vector<float> rates(std::size_t(b.thickness + 1) * std::size_t(nx));
+    for (int c = 0; c <= b.thickness; ++c)
+      for (int i = 0; i < nx; ++i)
+        rates[std::size_t(c) * std::size_t(nx) + std::size_t(i)] = b.rate_at(nx, c, i);
+    if (sponge_rates_.size() != Index(rates.size()))
       sponge_rates_ = core::Buffer<float, B>(Index(rates.size()));
     sponge_rates_.copy_from_host(rates.data(), Index(rates.size()));
-    sponge_rates_host_ = std::move(rates);
+    sponge_rates_key_ = key;
   }
   b.rates = sponge_rates_.data();
   return b;

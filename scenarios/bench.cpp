@@ -94,6 +94,8 @@ const char* setup_name(Setup s) {
   return "?";
 }
 
+bool is_frame(Setup s) { return s == Setup::Frame || s == Setup::FrameNoSponge; }
+
 /// One benchmark case: a solver set up as `setup` says, stepped in timed turns (advance) so that
 /// several cases can take turns step by step in one round.
 template <class L>
@@ -156,7 +158,7 @@ class BenchCase {
   }
 
  private:
-  bool frame() const { return setup_ == Setup::Frame || setup_ == Setup::FrameNoSponge; }
+  bool frame() const { return is_frame(setup_); }
   double z0() const { return 0.3 * size_ + 0.25; }
   static lbm::SolverConfig config(int size, Setup setup) {
     lbm::SolverConfig cfg;
@@ -164,7 +166,7 @@ class BenchCase {
     cfg.tau = 0.6;
     cfg.collision = lbm::CollisionKind::Trt;
     cfg.watchdog_every = 0;
-    if (setup == Setup::Frame || setup == Setup::FrameNoSponge) {
+    if (is_frame(setup)) {
       cfg.faces.fill(lbm::FaceKind::FarField);
       cfg.u_inf = {-0.05, 0.0, 0.0};
       if (setup == Setup::Frame) {
