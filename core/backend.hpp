@@ -188,10 +188,15 @@ void for_each_cell_with_row_ends(B, Box3 b, F f, E ends) {
       const E el = ends;
       // rows dealt out 16 at a time: whole blocks of the box (the ground's solid layers, which store
       // nothing) are cheaper than fluid, and one contiguous share per thread left one thread idle for
-      // a sixth of the step in the aircraft-frame benchmark
+      // a sixth of the step in the aircraft-frame benchmark. Dealt out dynamically, to the thread that
+      // is free: on the shared 2-core hosts the two cores do not run at the same speed (perf's samples
+      // had one thread 12–60 % longer in the kernel than the other, then waiting), and a static deal
+      // made every step wait for the slower one. Dynamic took the forced periodic step at 128³ 2–26 %
+      // faster in one process (docs/BENCHMARKS.md, 2026-12-22); the cells of a row still run in order,
+      // by one thread, and no row reads what another row of the pass writes
       detail::RowBatch batch;
       // nowait: each thread's last batch is flushed after its share, the region's end is the barrier
-#pragma omp for collapse(2) schedule(static, 16) nowait
+#pragma omp for collapse(2) schedule(dynamic, 16) nowait
       for (int k = k0; k < k1; ++k)
         for (int j = j0; j < j1; ++j) {
           if (el.begin(j, k)) {
