@@ -96,7 +96,6 @@ inline void equilibrium_moments(float drho, const float (&j)[3], const float (&u
 /// that the collision uses (collide).
 struct BlendTarget {
   float rho = 1.0f, inv_rho = 1.0f;  // ρ∞, 1/ρ∞
-  float s = 0.0f;                    // δρ∞ − 1.5 ρ∞ u∞²
   float t[6] = {};                   // ρ∞ u∞ u∞: xx, yy, zz, xy, xz, yz
   float j[3] = {};                   // ρ∞ u∞
 
@@ -105,7 +104,8 @@ struct BlendTarget {
     b.rho = rho, b.inv_rho = 1.0f / rho;
     const float u[3] = {ux, uy, uz};
     for (int a = 0; a < 3; ++a) b.j[a] = rho * u[a];
-    equilibrium_moments(rho - 1.0f, b.j, u, b.s, b.t);
+    float s;  // collide needs only δρ∞ of it (see there)
+    equilibrium_moments(rho - 1.0f, b.j, u, s, b.t);
     return b;
   }
 };
@@ -156,8 +156,14 @@ inline float even_part(int cx, int cy, int cz, float w, float s, const float (&t
 /// the rates' complements and the moments blended, s ← (1−σ) s + σ s_g, T ← (1−σ) T + σ T_g,
 /// V ← (1−σ) V + σ j_g: O(1) per cell instead of two operations per population. Momentum's target
 /// has j_g = j' = j + F (the post-collision momentum, Σ c f'), T_g = j_g j_g / ρ∞ and s_g =
-/// δρ∞ − 1.5 tr T_g. With σ = 0 it is the unblended update to an ulp of the population's terms (the
-/// compiler may fuse the two versions' products into FMAs differently).
+/// δρ∞ − 1.5 tr T_g. The factor 1 − σ is folded into the rates rather than applied to the moments
+/// afterwards: ω± → (1 − σ) ω±, 1 − ω± → (1 − σ) − (1 − σ) ω± and the source's 1 − ω+/2 → (1 − σ) −
+/// (1 − σ) ω+/2 build the blended T and V directly, σ T_g and σ j_g are added, and s's blend reduces
+/// to + σ δρ∞ for both targets. That is about 10 operations per cell fewer than blending the ten
+/// moments (the sponge's share of the aircraft frame's step at 128³ fell from 6.3–8.8 to 4.6–6.2
+/// points of the forced periodic step, in one process; docs/BENCHMARKS.md, 2026-12-22). With σ = 0
+/// it is the unblended update to an ulp of the population's terms (the compiler may fuse the two
+/// versions' products into FMAs differently).
 template <class L, bool Les, bool Force = true, Blend B = Blend::None>
 GYRO_INLINE void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, float fy, float fz,
                          float sigma = 0.0f, const BlendTarget& target = {}) {
@@ -204,37 +210,37 @@ GYRO_INLINE void collide(float (&fs)[L::Q], const CollisionParams& p, float fx, 
   const float om_m =
       core::select_bits(core::mask_of(p.bgk), om_p, 1.0f / (p.trt_lambda / (1.0f / om_p - 0.5f) + 0.5f));
 
+  // the blend folded in (see above): the rates, and the parts of f' they keep, scaled by 1 − σ
+  float stay = 1.0f, op = om_p, om = om_m;
+  if constexpr (B != Blend::None) stay = 1.0f - sigma, op = stay * om_p, om = stay * om_m;
   // the moments the equilibrium and the source put into the pairs (see above)
-  float t[6] = {om_p * (rux * ux), om_p * (ruy * uy), om_p * (ruz * uz),
-                om_p * (rux * uy), om_p * (rux * uz), om_p * (ruy * uz)};
-  float v[3] = {om_m * jx, om_m * jy, om_m * jz};
+  float t[6] = {op * (rux * ux), op * (ruy * uy), op * (ruz * uz),
+                op * (rux * uy), op * (rux * uz), op * (ruy * uz)};
+  float v[3] = {om * jx, om * jy, om * jz};
   if constexpr (Force) {
-    const float cf_p = 1.0f - 0.5f * om_p;
+    const float cf_p = stay - 0.5f * op;
     t[0] += cf_p * (2.0f * ux * fx), t[1] += cf_p * (2.0f * uy * fy), t[2] += cf_p * (2.0f * uz * fz);
     t[3] += cf_p * (ux * fy + uy * fx), t[4] += cf_p * (ux * fz + uz * fx);
     t[5] += cf_p * (uy * fz + uz * fy);
     v[0] += fx, v[1] += fy, v[2] += fz;
   }
-  float s = om_p * drho - 1.5f * (t[0] + t[1] + t[2]);
-  float rest_p = 1.0f - om_p, rest_m = 1.0f - om_m;  // what of f's even and odd parts stays
-
-  if constexpr (B != Blend::None) {
-    const float stay = 1.0f - sigma;
-    float sg, tg[6], jg[3];
-    if constexpr (B == Blend::FarField) {
-      sg = target.s;
-      for (int m = 0; m < 6; ++m) tg[m] = target.t[m];
-      for (int m = 0; m < 3; ++m) jg[m] = target.j[m];
-    } else {
-      jg[0] = jx + fx, jg[1] = jy + fy, jg[2] = jz + fz;  // j' = Σ c f'
-      const float ug[3] = {jg[0] * target.inv_rho, jg[1] * target.inv_rho, jg[2] * target.inv_rho};
-      equilibrium_moments(target.rho - 1.0f, jg, ug, sg, tg);
-    }
-    s = stay * s + sigma * sg;
-    for (int m = 0; m < 6; ++m) t[m] = stay * t[m] + sigma * tg[m];
-    for (int m = 0; m < 3; ++m) v[m] = stay * v[m] + sigma * jg[m];
-    rest_p *= stay, rest_m *= stay;
+  if constexpr (B == Blend::FarField) {
+    for (int m = 0; m < 6; ++m) t[m] += sigma * target.t[m];
+    // (1 − σ) F + σ j∞ = F + σ (j∞ − F): the bracket is per step in the bulk, whose force is uniform
+    v[0] += sigma * (target.j[0] - fx), v[1] += sigma * (target.j[1] - fy),
+        v[2] += sigma * (target.j[2] - fz);
+  } else if constexpr (B == Blend::Momentum) {
+    const float jg[3] = {jx + fx, jy + fy, jz + fz};  // j' = Σ c f'
+    const float ug[3] = {jg[0] * target.inv_rho, jg[1] * target.inv_rho, jg[2] * target.inv_rho};
+    float sg, tg[6];
+    equilibrium_moments(target.rho - 1.0f, jg, ug, sg, tg);
+    for (int m = 0; m < 6; ++m) t[m] += sigma * tg[m];
+    v[0] += sigma * jx, v[1] += sigma * jy, v[2] += sigma * jz;  // σ (j' − F)
   }
+  float s = op * drho - 1.5f * (t[0] + t[1] + t[2]);
+  // σ s_g + 1.5 σ tr T_g = σ δρ∞ for both targets (s_g = δρ∞ − 1.5 tr T_g)
+  if constexpr (B != Blend::None) s += sigma * (target.rho - 1.0f);
+  const float rest_p = stay - op, rest_m = stay - om;  // what of f's even and odd parts stays
 
   const float hp = 0.5f * rest_p, hm = 0.5f * rest_m;
   fs[0] = rest_p * fs[0] + L::w(0) * s;
