@@ -360,6 +360,12 @@ void Solver<L, B>::commit_geometry() {
 
   // face planes of the open faces that need the neighbour state
   std::vector<Index> entries, rows;
+  // whether cell x lies on an open face before face f in face_of's order (x−, x+, y−, y+, z−, z+)
+  const auto on_earlier_open_face = [&](int f, const int(&x)[3]) {
+    for (int e = 0; e < f; ++e)
+      if (open[e] && x[e / 2] == ((e & 1) ? n[e / 2] - 1 : 0)) return true;
+    return false;
+  };
   Index offset = 0;
   for (int f = 0; f < 6; ++f) {
     face_offset_[f] = offset;
@@ -375,6 +381,10 @@ void Solver<L, B>::commit_geometry() {
         // a solid face cell (the ground's layers, a body) sends nothing: no state to read for it; the
         // list is rebuilt here whenever the geometry changes
         if (flag_type(flags_host_[std::size_t(g.linear(x[0], x[1], x[2]))]) == kSolid) continue;
+        // an edge or corner cell takes the state of the first open face it lies on (OpenFaces::face_of):
+        // none is read from the later ones (a third of the entries of the aircraft frame, whose x-end
+        // cells of the y and z faces are the x faces')
+        if (on_earlier_open_face(f, x)) continue;
         // the x faces off their edges: the row-end kernel finds it (RowEndStep::begin)
         if (((x_face_state_by_rows() >> f) & 1) && x[1] >= 1 && x[1] <= n[1] - 2 && x[2] >= 1 &&
             x[2] <= n[2] - 2)
@@ -387,7 +397,9 @@ void Solver<L, B>::commit_geometry() {
     if (a > 0 && cfg_.faces[f] != FaceKind::Equilibrium && g.nx >= 3)
       for (int r = 0; r < n[a == 1 ? 2 : 1]; ++r) {
         const int j = a == 1 ? ((f & 1) ? g.ny - 1 : 0) : r, k = a == 2 ? ((f & 1) ? g.nz - 1 : 0) : r;
-        if (types[std::size_t(j + g.ny * k)] != 1u << kSolid) rows.push_back((Index(r) << 3) | f);
+        const int x[3] = {1, j, k};  // its cells between the x ends are on the same faces as this one
+        if (types[std::size_t(j + g.ny * k)] != 1u << kSolid && !on_earlier_open_face(f, x))
+          rows.push_back((Index(r) << 3) | f);
       }
     offset += plane;
   }
