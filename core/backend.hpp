@@ -194,11 +194,16 @@ void for_each_cell_with_row_ends(B, Box3 b, F f, E ends) {
       // made every step wait for the slower one. Dynamic took the forced periodic step at 128³ 2–26 %
       // faster in one process (docs/BENCHMARKS.md, 2026-12-22); the cells of a row still run in order,
       // by one thread, and no row reads what another row of the pass writes
+      constexpr int kChunk = 16;
       detail::RowBatch batch;
       // nowait: each thread's last batch is flushed after its share, the region's end is the barrier
-#pragma omp for collapse(2) schedule(dynamic, 16) nowait
+#pragma omp for collapse(2) schedule(dynamic, kChunk) nowait
       for (int k = k0; k < k1; ++k)
         for (int j = j0; j < j1; ++j) {
+          // a batch ends with its chunk, so that which rows share a batch does not depend on which
+          // thread took the next chunk (a thread may take two chunks in a row): the same bits every run
+          if constexpr (detail::HasRowBatch<E>)
+            if ((Index(k - k0) * (j1 - j0) + (j - j0)) % kChunk == 0) batch.flush(el);
           if (el.begin(j, k)) {
             el.before_last_block(j, k);
           } else {
