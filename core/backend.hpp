@@ -190,7 +190,7 @@ void for_each_cell_with_row_ends(B, Box3 b, F f, E ends) {
       // nothing) are cheaper than fluid, and one contiguous share per thread left one thread idle for
       // a sixth of the step in the aircraft-frame benchmark. Dealt out dynamically, to the thread that
       // is free: on the shared 2-core hosts the two cores do not run at the same speed (perf's samples
-      // had one thread 12–60 % longer in the kernel than the other, then waiting), and a static deal
+      // had one thread 13–61 % longer in the kernel than the other, then waiting), and a static deal
       // made every step wait for the slower one. Dynamic took the forced periodic step at 128³ 2–26 %
       // faster in one process (docs/BENCHMARKS.md, 2026-12-22); the cells of a row still run in order,
       // by one thread, and no row reads what another row of the pass writes

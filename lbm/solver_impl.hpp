@@ -765,7 +765,8 @@ void Solver<L, B>::step() {
     if (cfg_.sponge_cells > 0) {
       // the sponged variant on every cell, its rate zero off the layer (and its force terms zero
       // with no force). Splitting each row between it and a lean variant on the cells off the layer
-      // measured slower (docs/BENCHMARKS.md, "The sponged variant on whole rows")
+      // measured slower (docs/BENCHMARKS.md, "The sponged variant on whole rows"), and with the rows
+      // dealt out dynamically no faster (2026-12-22)
       with_flag(cfg_.sponge_keeps_momentum, [&]<bool Keep>() {
         const BulkStep<L, Les, Odd, true, true, Keep> bulk{f, flags, g, p, sp};
         core::for_each_cell_with_row_ends(
