@@ -271,10 +271,12 @@ struct BulkStep {
     for (int q = 0; q < L::Q; ++q) in[q] = fs[q];
     const Flag fl = flags[n];
     if constexpr (Sponged) {
-      // the mask is a product, not a conditional: GCC does not if-convert (speculate) float
-      // arithmetic under -ftrapping-math, and the branch would keep the loop from vectorizing. Nor
-      // float(bool): GCC 12 makes it a branch too; the bit as an integer 0 or 1 converts branch-free
-      const float sigma = sponge.rate(g, i, j, k) * float(int(fl & kSponge) / int(kSponge));
+      // no mask by the sponge bit: every fluid cell with a rate above 0 has it (the table's faces are
+      // those of commit_geometry's layer that absorb in this step, at the same thickness; the test
+      // OpenFaces.SpongeRateIsZeroOffTheSpongeLayer checks it), and the cells without it that this
+      // kernel loads but does not store may take any rate. The mask cost 4 of the sponge's 23
+      // operations per vector (2026-12-22)
+      const float sigma = sponge.rate(g, i, j, k);
       constexpr Blend blend = Keep ? Blend::Momentum : Blend::FarField;
       collide<L, Les, Force, blend>(fs, p, p.force[0], p.force[1], p.force[2], sigma, sponge.target);
     } else {

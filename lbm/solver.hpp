@@ -81,6 +81,9 @@ class Solver {
   void set_fluid(int i, int j, int k);
   bool is_solid(int i, int j, int k) const;
   const std::vector<Flag>& host_flags() const { return flags_host_; }
+  /// The sponge's relaxation rate at cell (i, j, k) in the next step (0 off the layer, and without
+  /// a sponge): the value of the kernels' rate table, with this step's inflow/outflow faces.
+  float sponge_rate(int i, int j, int k) const;
   /// Recompute derived flag bits (edges, open faces, near-solid, sponge), the special lists, and
   /// upload flags. Must be called after geometry edits and before stepping.
   void commit_geometry();
@@ -188,7 +191,10 @@ class Solver {
   void macroscopic_into(const Index* cells, Index count, float* out) const;
   void add_sparse_half_force(const Index* cells, std::vector<Macro>& out) const;
   OpenFaces open_faces() const;
+  /// The sponge of this step: sponge_layout's, with its rate table (built and sent when it changes).
   Sponge sponge(const OpenFaces& open) const;
+  /// The sponge's thickness, strength, target and the faces that absorb in this step, no table.
+  Sponge sponge_layout(const OpenFaces& open) const;
   /// The populations that come back from the walls put in place (LinkPrepass) if the state, the
   /// geometry or a wall's motion changed since: every step and readout goes through here first.
   void refresh_links() const;

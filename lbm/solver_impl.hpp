@@ -118,7 +118,7 @@ OpenFaces Solver<L, B>::open_faces() const {
 }
 
 template <class L, class B>
-Sponge Solver<L, B>::sponge(const OpenFaces& open) const {
+Sponge Solver<L, B>::sponge_layout(const OpenFaces& open) const {
   // the faces that absorb, with this step's inflow/outflow choice of the far-field faces
   Sponge b;
   b.thickness = std::max(cfg_.sponge_cells, 1);
@@ -132,6 +132,19 @@ Sponge Solver<L, B>::sponge(const OpenFaces& open) const {
   }
   b.target = BlendTarget::far_field(open.rho_inf, open.u_inf[0], open.u_inf[1], open.u_inf[2]);
   b.keep_momentum = cfg_.sponge_keeps_momentum;
+  return b;
+}
+
+template <class L, class B>
+float Solver<L, B>::sponge_rate(int i, int j, int k) const {
+  if (cfg_.sponge_cells <= 0) return 0.0f;
+  const Sponge b = sponge_layout(open_faces());
+  return b.rate_at(grid_.nx, b.row_class(grid_, j, k), i);  // what the table holds (sponge)
+}
+
+template <class L, class B>
+Sponge Solver<L, B>::sponge(const OpenFaces& open) const {
+  Sponge b = sponge_layout(open);
   // the rate table, rebuilt and sent to the backend only when what it depends on changed: the x
   // faces' choice of inflow or outflow (their skip); thickness, strength and nx are the configuration's
   const std::array<int, 2> key{b.skip[0], b.skip[1]};

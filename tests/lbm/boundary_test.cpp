@@ -162,6 +162,55 @@ TEST(OpenFaces, SpongeRateTableIsTheRampFromTheNearestAbsorbingFace) {
   EXPECT_GT(in_layer, 100);  // the layer is there: the cells within 2 of the three faces
 }
 
+// The bulk kernel relaxes a cell by the rate table without looking at its sponge bit (BulkStep): so
+// every fluid cell with a rate above 0 must carry the bit that commit_geometry sets, in every face
+// arrangement a step can meet. Cases: far-field faces with u∞ oblique (some faces inflow, without and
+// with the inflow-face sponge), with the ground covering the bottom face and with the ground below
+// the domain (the bottom face a far field again), u∞ turned the other way (the faces swap between
+// inflow and outflow), and fixed inflow/outflow faces beside equilibrium and periodic ones.
+TEST(OpenFaces, SpongeRateIsZeroOffTheSpongeLayer) {
+  const auto check = [](const Solver<D3Q19>& s, const char* what) {
+    const Grid& g = s.grid();
+    int relaxed = 0, outside = 0;
+    for (int k = 0; k < g.nz; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) {
+          const Flag fl = s.host_flags()[std::size_t(g.linear(i, j, k))];
+          if (flag_type(fl) != kFluid || !(s.sponge_rate(i, j, k) > 0.0f)) continue;
+          ++relaxed;
+          outside += (fl & kSponge) == 0;
+        }
+    EXPECT_EQ(outside, 0) << what;
+    EXPECT_GT(relaxed, 100) << what;  // the layer is there (at least a face's worth of it)
+  };
+  for (bool inflow_sponge : {false, true}) {
+    SolverConfig c;
+    c.extent = {20, 12, 10};
+    c.faces.fill(FaceKind::FarField);
+    c.u_inf = {-0.05, 0.01, -0.02};
+    c.sponge_cells = 3;
+    c.sponge_inflow = inflow_sponge;
+    Solver<D3Q19> s(c);
+    s.set_ground(2.3, {-0.05, 0.0, 0.0});
+    s.initialize_uniform(1.0, {-0.05, 0.01, -0.02});
+    check(s, inflow_sponge ? "far field, ground, inflow sponge" : "far field, ground");
+    s.step();
+    s.set_frame({0.04, -0.01, 0.02}, {0.0, 0.0, 0.0});  // the faces swap inflow and outflow
+    check(s, "far field turned");
+    s.set_ground(-4.0, {0.04, 0.0, 0.0});  // below the domain: the bottom face is far field again
+    check(s, "far field, ground below");
+  }
+  SolverConfig c;
+  c.extent = {20, 12, 10};
+  c.faces = {FaceKind::Inflow,      FaceKind::Outflow,  FaceKind::Equilibrium,
+             FaceKind::Equilibrium, FaceKind::Periodic, FaceKind::Periodic};
+  c.u_inf = {0.05, 0.0, 0.0};
+  c.sponge_cells = 4;
+  Solver<D3Q19> s(c);
+  s.initialize_uniform(1.0, {0.05, 0.0, 0.0});
+  check(s, "inflow, outflow, equilibrium, periodic");
+}
+
 // The sponge in front of an inflow face (sponge_inflow): a checkerboard disturbance of the stream
 // next to the inflow face at τ = 0.51 (hardly damped by viscosity) is relaxed away there: within 3
 // cells of the face the sponge's rate is at least 0.1 (3/6)² = 0.025 per step, so in 60 steps it
