@@ -373,11 +373,12 @@ void Solver<L, B>::commit_geometry() {
 
   // face planes of the open faces that need the neighbour state
   std::vector<Index> entries, rows;
-  // whether cell x lies on an open face before face f in face_of's order (x−, x+, y−, y+, z−, z+)
-  const auto on_earlier_open_face = [&](int f, const int(&x)[3]) {
-    for (int e = 0; e < f; ++e)
-      if (open[e] && x[e / 2] == ((e & 1) ? n[e / 2] - 1 : 0)) return true;
-    return false;
+  // the face whose state a cell reads, as the kernels find it (under the ground the bottom face is
+  // none, but its cells there are solid and listed by no face)
+  const OpenFaces faces = open_faces();
+  const auto reads_face = [&](const int(&x)[3]) {
+    Index plane = 0;
+    return faces.face_of(g, x[0], x[1], x[2], plane);
   };
   Index offset = 0;
   for (int f = 0; f < 6; ++f) {
@@ -397,7 +398,7 @@ void Solver<L, B>::commit_geometry() {
         // an edge or corner cell takes the state of the first open face it lies on (OpenFaces::face_of):
         // none is read from the later ones (a third of the entries of the aircraft frame, whose x-end
         // cells of the y and z faces are the x faces')
-        if (on_earlier_open_face(f, x)) continue;
+        if (reads_face(x) != f) continue;
         // the x faces off their edges: the row-end kernel finds it (RowEndStep::begin)
         if (((x_face_state_by_rows() >> f) & 1) && x[1] >= 1 && x[1] <= n[1] - 2 && x[2] >= 1 &&
             x[2] <= n[2] - 2)
@@ -411,7 +412,7 @@ void Solver<L, B>::commit_geometry() {
       for (int r = 0; r < n[a == 1 ? 2 : 1]; ++r) {
         const int j = a == 1 ? ((f & 1) ? g.ny - 1 : 0) : r, k = a == 2 ? ((f & 1) ? g.nz - 1 : 0) : r;
         const int x[3] = {1, j, k};  // its cells between the x ends are on the same faces as this one
-        if (types[std::size_t(j + g.ny * k)] != 1u << kSolid && !on_earlier_open_face(f, x))
+        if (types[std::size_t(j + g.ny * k)] != 1u << kSolid && reads_face(x) == f)
           rows.push_back((Index(r) << 3) | f);
       }
     offset += plane;
