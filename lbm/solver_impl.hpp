@@ -771,6 +771,8 @@ void Solver<L, B>::step() {
   const Index n_special = special_count_, n_forced = forced_count_;
   const bool has_force = p.force[0] != 0.0f || p.force[1] != 0.0f || p.force[2] != 0.0f;
   const int x_rows = x_face_state_by_rows();
+  // the host finds the x− face's state after the rows (RowEndStep::x_minus_after)
+  const bool after = !B::on_device;
   const std::uint8_t* row_types = row_types_.data();
   dispatch(odd, [&]<bool Les, bool Odd>() {
     t0 = now();
@@ -784,16 +786,17 @@ void Solver<L, B>::step() {
       with_flag(cfg_.sponge_keeps_momentum, [&]<bool Keep>() {
         const BulkStep<L, Les, Odd, true, true, Keep> bulk{f, flags, g, p, sp};
         core::for_each_cell_with_row_ends(
-            backend, box, bulk, RowEndStep<L, Les, Odd, true, true, Keep>{bulk, open, row_types, x_rows});
+            backend, box, bulk,
+            RowEndStep<L, Les, Odd, true, true, Keep>{bulk, open, row_types, x_rows, after});
       });
     } else if (has_force || detail::kFewKernelsFor<B>) {
       const BulkStep<L, Les, Odd, true> bulk{f, flags, g, p, {}};
       core::for_each_cell_with_row_ends(backend, box, bulk,
-                                        RowEndStep<L, Les, Odd, true>{bulk, open, row_types, x_rows});
+                                        RowEndStep<L, Les, Odd, true>{bulk, open, row_types, x_rows, after});
     } else if constexpr (!detail::kFewKernelsFor<B>) {
       const BulkStep<L, Les, Odd, false> bulk{f, flags, g, p, {}};
       core::for_each_cell_with_row_ends(backend, box, bulk,
-                                        RowEndStep<L, Les, Odd, false>{bulk, open, row_types, x_rows});
+                                        RowEndStep<L, Les, Odd, false>{bulk, open, row_types, x_rows, after});
     }
     const TimePoint t1 = now();
     profile_.bulk += since(t0);

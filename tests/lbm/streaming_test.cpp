@@ -132,39 +132,53 @@ static double quarter_turn_mismatch(const std::vector<Macro>& a, const std::vect
   return worst;
 }
 
-// The x faces' state off their edges is found by the row-end kernel before each row's bulk loop
-// (RowEndStep::begin), the y faces' by the face pre-pass before the step. The lattice is symmetric
-// under a quarter turn about z, so a far-field case and its turned copy — x faces become y faces —
-// must give the same flow to float round-off (the moments sum in another order). A state read from
-// the wrong cell or after the cell's update differs at the faces by the flow's change per step,
-// ~1e-4 here. A solid block off-centre makes the flow three-dimensional.
+// The x faces' state off their edges is found by the row-end kernel: the x+ face's before the last
+// block of each row, the x− face's on the host after the row's bulk loop, undoing the collision's
+// and the sponge's change of the inner cell's moments (RowEndStep::x_minus_state_after), on a device
+// before the row (RowEndStep::begin). The y faces' is found by the face pre-pass before the step.
+// The lattice is symmetric under a quarter turn about z, so a far-field case and its turned copy —
+// x faces become y faces — must give the same flow to float round-off (the moments sum in another
+// order). A state read from the wrong cell, or after the cell's update without undoing it, differs at
+// the faces by the flow's change per step, ~1e-4 here. A solid block off-centre makes the flow
+// three-dimensional. Twice: the sponge relaxing towards the far field with no force, and keeping the
+// cell's momentum under a uniform force (the undoing of F and of the two blends).
+// 1.2e-7 measured in both. Faults planted in x_minus_state_after were caught: j' not negated (the
+// pairs taken as unswapped) 5.3e-2 and 5.1e-2, the far-field blend's σ j∞ left in 1.4e-3, the
+// density's blend left in 3.3e-6 and 3.9e-6 (the smallest: ρ stays near ρ∞ here), F left in 1.5e-4.
 TEST(RowEnds, XFaceStateMatchesTheFacePrepassUnderAQuarterTurn) {
   const int nx = 13, ny = 10, nz = 9;
-  auto build = [&](bool turned) {
-    SolverConfig c;
-    c.extent = turned ? core::Extent3{ny, nx, nz} : core::Extent3{nx, ny, nz};
-    c.tau = 0.58;
-    c.faces.fill(FaceKind::FarField);
-    // along z: every x and y face is then an outflow, so the x–y edges (on two faces, the first in
-    // x, y, z order taken) are the same face kind in the turned copy
-    const std::array<double, 3> u{0.0, 0.0, 0.04};
-    c.u_inf = turned ? std::array<double, 3>{-u[1], u[0], u[2]} : u;  // (x, y) → (−y, x)
-    c.sponge_cells = 2;
-    Solver<D3Q19> s(c);
-    for (int k = 2; k < 6; ++k)
-      for (int j = 3; j < 6; ++j)
-        for (int i = 4; i < 8; ++i) turned ? s.set_solid(ny - 1 - j, i, k, 0) : s.set_solid(i, j, k, 0);
-    s.commit_geometry();
-    s.initialize_uniform(1.0, c.u_inf);
-    s.run(60);
-    return s.macroscopic_field();
-  };
-  const auto a = build(false), b = build(true);
-  const double worst = quarter_turn_mismatch(a, b, nx, ny, nz);
-  double moved = 0;
-  for (const Macro& m : a) moved = std::max(moved, double(std::abs(m.ux)) + double(std::abs(m.uy)));
-  EXPECT_LT(worst, 2e-6);
-  EXPECT_GT(moved, 1e-3);  // the block has disturbed the stream: the comparison sees a flow
+  for (const bool keep : {false, true}) {
+    auto build = [&](bool turned) {
+      SolverConfig c;
+      c.extent = turned ? core::Extent3{ny, nx, nz} : core::Extent3{nx, ny, nz};
+      c.tau = 0.58;
+      c.faces.fill(FaceKind::FarField);
+      // along z: every x and y face is then an outflow, so the x–y edges (on two faces, the first in
+      // x, y, z order taken) are the same face kind in the turned copy
+      const std::array<double, 3> u{0.0, 0.0, 0.04};
+      c.u_inf = turned ? std::array<double, 3>{-u[1], u[0], u[2]} : u;  // (x, y) → (−y, x)
+      c.sponge_cells = 2;
+      c.sponge_keeps_momentum = keep;
+      Solver<D3Q19> s(c);
+      for (int k = 2; k < 6; ++k)
+        for (int j = 3; j < 6; ++j)
+          for (int i = 4; i < 8; ++i) turned ? s.set_solid(ny - 1 - j, i, k, 0) : s.set_solid(i, j, k, 0);
+      s.commit_geometry();
+      s.initialize_uniform(1.0, c.u_inf);
+      if (keep) {
+        const std::array<double, 3> fo{-3e-5, 2e-5, 1e-5};
+        s.set_uniform_force(turned ? std::array<double, 3>{-fo[1], fo[0], fo[2]} : fo);
+      }
+      s.run(60);
+      return s.macroscopic_field();
+    };
+    const auto a = build(false), b = build(true);
+    const double worst = quarter_turn_mismatch(a, b, nx, ny, nz);
+    double moved = 0;
+    for (const Macro& m : a) moved = std::max(moved, double(std::abs(m.ux)) + double(std::abs(m.uy)));
+    EXPECT_LT(worst, 2e-6) << "keep_momentum " << keep;
+    EXPECT_GT(moved, 1e-3) << "keep_momentum " << keep;  // the block has disturbed the stream
+  }
 }
 
 // The open cells of the y and z faces' rows are written by the row-end kernel's vectorized open_row
