@@ -335,13 +335,13 @@ struct RowEndStep {
   OpenFaces open;
   const std::uint8_t* row_types;  // per row (j + ny k): bit t set if a cell between its x ends has type t
   int x_state = 0;  // bit f (x− 0, x+ 1): the face state of x face f is found here, not by FacePrepass
-  // the host's way for the x− face: its state found after the rows' bulk loops (x_minus_state_after),
-  // not in begin before them. The solver sets it on the host backend only; a device keeps begin's
-  bool x_minus_after = false;
+  // the host's way: the x faces' state found after the rows' bulk loops (x_state_after), not in
+  // begin and before_last_block. The solver sets it on the host backend only
+  bool x_after = false;
 
   /// Before the row's bulk loop, while the cell one in from the x− end still holds its pre-step
   /// populations (no other cell touches them in esoteric pull): the state the x− face's open cells
-  /// read (x_face_state), unless x_minus_after; the x+ face's comes in before_last_block.
+  /// read (x_face_state), unless x_after; the x+ face's comes in before_last_block.
   /// A row of an open y or z face instead has its cells (all open or solid between the x ends,
   /// commit_geometry makes them so) written here by open_row; true then, and the row's bulk loop is
   /// skipped. So is a row solid between its x ends (the ground's layers): the bulk would store back
@@ -358,7 +358,7 @@ struct RowEndStep {
       }
       return true;
     }
-    if (!x_minus_after) x_face_state(0, j, k);
+    if (!x_after) x_face_state(0, j, k);
     return types == 1u << kSolid;
   }
 
@@ -460,7 +460,9 @@ struct RowEndStep {
   /// the others have: read before the row's loop, its cell at the far end made the row's accesses
   /// jump ahead and back, and the hardware prefetcher stopped streaming the row (the far-field frame
   /// at 128³ took 1.26 times the forced periodic step instead of 1.11; docs/BENCHMARKS.md).
-  void before_last_block(int j, int k) const { x_face_state(1, j, k); }
+  void before_last_block(int j, int k) const {
+    if (!x_after) x_face_state(1, j, k);
+  }
 
   /// The state the open cells of x face `face` (x− 0, x+ 1) read, as FacePrepass finds it, from the
   /// cell one in from the face, for the rows off the faces' edges (those stay with FacePrepass: their
@@ -476,33 +478,37 @@ struct RowEndStep {
     st[0] = rho, st[1] = ux, st[2] = uy, st[3] = uz;
   }
 
-  /// x_face_state of the x− face found after the row's bulk loop, from what cell (1, j, k) holds then
-  /// (host only: x_minus_after). Read before the loop, while the row's first cache lines are not in
-  /// yet, it cost more than all the rest of the frame's boundary work on an AVX-512 host (Zen 5,
+  /// x_face_state found after the row's bulk loop, from what the cell one in from the face holds
+  /// then (host only: x_after). Read before the loop (x−), while the row's first cache lines are not
+  /// in yet, it cost more than all the rest of the frame's boundary work on an AVX-512 host (Zen 5,
   /// 2026-12-22): the aircraft frame at 128³ without its sponge took +34–36 % over the forced
-  /// periodic step that way and +19–24 % this way, in one process (docs/BENCHMARKS.md); reading the
-  /// same cell at the end of the previous row cost as much.
+  /// periodic step that way and +19–24 % this way, in one process; reading the same cell at the end
+  /// of the previous row cost as much. The x+ face's, read before the row's last block, cost less;
+  /// found after the loop too, the frame without its sponge was lower in 5 of 6 runs (by up to 5.5
+  /// points), with its sponge in 3 of 6 (docs/BENCHMARKS.md), and the two faces go one way.
   /// The macroscopic state is the same. Where the bulk has collided the cell (BulkStep::stores), its
   /// pairs are stored swapped (j' = −Σ c f as loaded), and the collision keeps ρ and moves j by F;
   /// the sponge's blend f'' = (1 − σ) f' + σ g is undone on both: δρ = (δρ'' − σ δρ∞)/(1 − σ), and
   /// j = (j'' − σ j∞)/(1 − σ) − F towards the far field or j = j'' − F with keep_momentum (collide:
   /// Σ f'' and Σ c f''). σ < 1 on a cell one in from the face (Sponge::rate_at: distance ≥ 1,
   /// strength ≤ 1). Elsewhere (solid; special, not collided yet) the populations are the pre-step
-  /// ones. Equal to x_face_state's to float rounding: RowEnds.XFaceStateMatchesTheFacePrepassUnderA
-  /// QuarterTurn compares the x− face with a y face's pre-pass, with either sponge target and a force.
-  void x_minus_state_after(int j, int k) const {
+  /// ones. Equal to x_face_state's to float rounding: the quarter-turn test
+  /// RowEnds.XFaceStateMatchesTheFacePrepassUnderAQuarterTurn compares the x faces with the y
+  /// faces' pre-pass, with either sponge target and a force.
+  void x_state_after(int face, int j, int k) const {
     const Grid& g = bulk.g;
-    if (!(x_state & 1) || j < 1 || j > g.ny - 2 || k < 1 || k > g.nz - 2) return;
-    if (flag_type(bulk.flags[g.linear(0, j, k)]) == kSolid) return;
+    if (!(x_state & (1 << face)) || j < 1 || j > g.ny - 2 || k < 1 || k > g.nz - 2) return;
+    if (flag_type(bulk.flags[g.linear(face ? g.nx - 1 : 0, j, k)]) == kSolid) return;
+    const int inner = face ? g.nx - 2 : 1;
     float fs[L::Q], drho, jx, jy, jz;
-    bulk.load_inner(1, j, k, fs);
+    bulk.load_inner(inner, j, k, fs);
     moments<L>(fs, drho, jx, jy, jz);
     const float fx = Force ? bulk.p.force[0] : 0.0f, fy = Force ? bulk.p.force[1] : 0.0f,
                 fz = Force ? bulk.p.force[2] : 0.0f;
-    if (bulk.stores(bulk.flags[g.linear(1, j, k)])) {
+    if (bulk.stores(bulk.flags[g.linear(inner, j, k)])) {
       jx = -jx, jy = -jy, jz = -jz;
       if constexpr (Sponged) {
-        const float sigma = bulk.sponge.rate(g, 1, j, k), inv_stay = 1.0f / (1.0f - sigma);
+        const float sigma = bulk.sponge.rate(g, inner, j, k), inv_stay = 1.0f / (1.0f - sigma);
         const BlendTarget& t = bulk.sponge.target;
         drho = (drho - sigma * (t.rho - 1.0f)) * inv_stay;
         if constexpr (!Keep) {
@@ -513,7 +519,7 @@ struct RowEndStep {
       jx -= fx, jy -= fy, jz -= fz;
     }
     const float rho = 1.0f + drho;
-    float* st = open.state + 4 * (open.offset[0] + j + Index(g.ny) * k);
+    float* st = open.state + 4 * (open.offset[face] + j + Index(g.ny) * k);
     st[0] = rho, st[1] = (jx + 0.5f * fx) / rho, st[2] = (jy + 0.5f * fy) / rho,
     st[3] = (jz + 0.5f * fz) / rho;
   }
@@ -521,7 +527,7 @@ struct RowEndStep {
   void operator()(int j, int k) const {
     const Grid& g = bulk.g;
     if (g.nx < 2) return;
-    if (x_minus_after) x_minus_state_after(j, k);
+    if (x_after) x_state_after(0, j, k), x_state_after(1, j, k);
     const Index wrap = Index(g.nx - 1) * g.ox;
     end_cell(0, j, k, g.ox, wrap);
     end_cell(g.nx - 1, j, k, -wrap, -g.ox);
@@ -567,8 +573,8 @@ struct RowEndStep {
 #pragma omp simd
       for (int r = 0; r < n; ++r) bulk.update(g.nx - 1, j + r, k, -wrap, -g.ox, kEdge);
     }
-    if (x_minus_after)
-      for (int r = 0; r < n; ++r) x_minus_state_after(j + r, k);
+    if (x_after)
+      for (int r = 0; r < n; ++r) x_state_after(0, j + r, k), x_state_after(1, j + r, k);
     if (opened[0]) open_x_end(0, j, k, n, g.ox, wrap);
     if (opened[1]) open_x_end(1, j, k, n, -wrap, -g.ox);
   }

@@ -771,7 +771,7 @@ void Solver<L, B>::step() {
   const Index n_special = special_count_, n_forced = forced_count_;
   const bool has_force = p.force[0] != 0.0f || p.force[1] != 0.0f || p.force[2] != 0.0f;
   const int x_rows = x_face_state_by_rows();
-  // the host finds the x− face's state after the rows (RowEndStep::x_minus_after)
+  // the host finds the x faces' state after the rows (RowEndStep::x_after)
   const bool after = !B::on_device;
   const std::uint8_t* row_types = row_types_.data();
   dispatch(odd, [&]<bool Les, bool Odd>() {

@@ -132,19 +132,21 @@ static double quarter_turn_mismatch(const std::vector<Macro>& a, const std::vect
   return worst;
 }
 
-// The x faces' state off their edges is found by the row-end kernel: the x+ face's before the last
-// block of each row, the x− face's on the host after the row's bulk loop, undoing the collision's
-// and the sponge's change of the inner cell's moments (RowEndStep::x_minus_state_after), on a device
-// before the row (RowEndStep::begin). The y faces' is found by the face pre-pass before the step.
+// The x faces' state off their edges is found by the row-end kernel: on the host after the rows'
+// bulk loops, undoing the collision's and the sponge's change of the inner cell's moments
+// (RowEndStep::x_state_after), on a device before the row and before its last block (RowEndStep::
+// begin, before_last_block). The y faces' is found by the face pre-pass before the step.
 // The lattice is symmetric under a quarter turn about z, so a far-field case and its turned copy —
 // x faces become y faces — must give the same flow to float round-off (the moments sum in another
 // order). A state read from the wrong cell, or after the cell's update without undoing it, differs at
 // the faces by the flow's change per step, ~1e-4 here. A solid block off-centre makes the flow
 // three-dimensional. Twice: the sponge relaxing towards the far field with no force, and keeping the
 // cell's momentum under a uniform force (the undoing of F and of the two blends).
-// 1.2e-7 measured in both. Faults planted in x_minus_state_after were caught: j' not negated (the
-// pairs taken as unswapped) 5.3e-2 and 5.1e-2, the far-field blend's σ j∞ left in 1.4e-3, the
-// density's blend left in 3.3e-6 and 3.9e-6 (the smallest: ρ stays near ρ∞ here), F left in 1.5e-4.
+// 1.2e-7 measured in both. Faults planted in x_state_after were caught (worst mismatch, far-field
+// target / keep_momentum): j' not negated (the pairs taken as unswapped) 6.5e-2 / 6.2e-2, the inner
+// cell of x− taken at i = 2 4.6e-3 / 4.7e-3 and of x+ at nx − 3 1.0e-2 / 9.4e-3, the far-field
+// blend's σ j∞ left in 1.8e-3 (the first case only: the second keeps j), the density's blend left in
+// 4.8e-6 / 6.0e-6 (the smallest: ρ stays near ρ∞ here), F left in 1.7e-4 (the second case only).
 TEST(RowEnds, XFaceStateMatchesTheFacePrepassUnderAQuarterTurn) {
   const int nx = 13, ny = 10, nz = 9;
   for (const bool keep : {false, true}) {
