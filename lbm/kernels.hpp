@@ -478,56 +478,82 @@ struct RowEndStep {
     st[0] = rho, st[1] = ux, st[2] = uy, st[3] = uz;
   }
 
-  /// x_face_state found after the row's bulk loop, from what the cell one in from the face holds
-  /// then (host only: x_after). Read before the loop (x−), while the row's first cache lines are not
-  /// in yet, it cost more than all the rest of the frame's boundary work on an AVX-512 host (Zen 5,
-  /// 2026-12-22): the aircraft frame at 128³ without its sponge took +34–36 % over the forced
-  /// periodic step that way and +19–24 % this way, in one process; reading the same cell at the end
-  /// of the previous row cost as much. The x+ face's, read before the row's last block, cost less;
-  /// found after the loop too, the frame without its sponge was lower in 5 of 6 runs (by up to 5.5
-  /// points), with its sponge in 3 of 6 (docs/BENCHMARKS.md), and the two faces go one way.
-  /// The macroscopic state is the same. Where the bulk has collided the cell (BulkStep::stores), its
-  /// pairs are stored swapped (j' = −Σ c f as loaded), and the collision keeps ρ and moves j by F;
-  /// the sponge's blend f'' = (1 − σ) f' + σ g is undone on both: δρ = (δρ'' − σ δρ∞)/(1 − σ), and
-  /// j = (j'' − σ j∞)/(1 − σ) − F towards the far field or j = j'' − F with keep_momentum (collide:
-  /// Σ f'' and Σ c f''). σ < 1 on a cell one in from the face (Sponge::rate_at: distance ≥ 1,
-  /// strength ≤ 1). Elsewhere (solid; special, not collided yet) the populations are the pre-step
-  /// ones. Equal to x_face_state's to float rounding: the quarter-turn test
-  /// RowEnds.XFaceStateMatchesTheFacePrepassUnderAQuarterTurn compares the x faces with the y
-  /// faces' pre-pass, with either sponge target and a force.
-  void x_state_after(int face, int j, int k) const {
+  /// x_face_state of x face `face` for rows j … j + n − 1 of plane k (rows()), found after their
+  /// bulk loops from what the cell one in from the face holds then, as one vector across the rows
+  /// (host only: x_after). The macroscopic state is the same. Where the bulk has collided the cell
+  /// (BulkStep::stores), its pairs are stored swapped (j' = −Σ c f as loaded), and the collision
+  /// keeps ρ and moves j by F; the sponge's blend f'' = (1 − σ) f' + σ g is undone on both:
+  /// δρ = (δρ'' − σ δρ∞)/(1 − σ), and j = (j'' − σ j∞)/(1 − σ) − F towards the far field or
+  /// j = j'' − F with keep_momentum (collide: Σ f'' and Σ c f''). σ < 1 on a cell one in from the
+  /// face (Sponge::rate_at: distance ≥ 1, strength ≤ 1). Elsewhere (solid; special, not collided yet)
+  /// the populations are the pre-step ones. Equal to x_face_state's to float rounding: the
+  /// quarter-turn test RowEnds.XFaceStateMatchesTheFacePrepassUnderAQuarterTurn compares the x faces
+  /// with the y faces' pre-pass, with either sponge target and a force.
+  /// Why after, and why a vector (docs/BENCHMARKS.md, Zen 5 host with AVX-512, 128³): read before the
+  /// row's loop (x−), while the row's first cache lines are not in yet, the state cost more than all
+  /// the rest of the frame's boundary work (frame without its sponge +31–35 % over the forced
+  /// periodic step; found after the loop, a row at a time, +14–27 %). A row at a time it was still
+  /// scalar code, two cells a row against the bulk's 16-float vectors; as a vector across the rows
+  /// the frame's step took 0.91–0.94 of the row-at-a-time step in one process.
+  void x_state_after(int face, int j, int k, int n) const {
     const Grid& g = bulk.g;
-    if (!(x_state & (1 << face)) || j < 1 || j > g.ny - 2 || k < 1 || k > g.nz - 2) return;
-    if (flag_type(bulk.flags[g.linear(face ? g.nx - 1 : 0, j, k)]) == kSolid) return;
+    if (!(x_state & (1 << face)) || k < 1 || k > g.nz - 2) return;
+    // the rows off the y faces' edges (those stay with FacePrepass): 1 ≤ j ≤ ny − 2, so that every
+    // lane's loads stay inside the lattice
+    const int j0 = std::max(j, 1), j1 = std::min(j + n, g.ny - 1);
     const int inner = face ? g.nx - 2 : 1;
-    float fs[L::Q], drho, jx, jy, jz;
-    bulk.load_inner(inner, j, k, fs);
-    moments<L>(fs, drho, jx, jy, jz);
+    const Index to_face = face ? g.ox : -g.ox;  // from the inner cell to the face cell
+    const Flag* flags = bulk.flags;
+    // as locals: read through the functor in the loop, GCC 12 reloads float members after every
+    // float store and does not vectorize it (see OpenTerms)
     const float fx = Force ? bulk.p.force[0] : 0.0f, fy = Force ? bulk.p.force[1] : 0.0f,
                 fz = Force ? bulk.p.force[2] : 0.0f;
-    if (bulk.stores(bulk.flags[g.linear(inner, j, k)])) {
-      jx = -jx, jy = -jy, jz = -jz;
+    float drho_inf = 0.0f, jx_inf = 0.0f, jy_inf = 0.0f, jz_inf = 0.0f;
+    if constexpr (Sponged) {
+      const BlendTarget& t = bulk.sponge.target;
+      drho_inf = t.rho - 1.0f, jx_inf = t.j[0], jy_inf = t.j[1], jz_inf = t.j[2];
+    }
+    float* st = open.state + 4 * (open.offset[face] + Index(g.ny) * k);  // plane index j + ny k
+    // 8 lanes, as a batch holds at most kHostVectorCells rows: with the 16 GCC picks on an AVX-512
+    // host (-march=native) a batch would never reach the vector body, only the scalar remainder
+#pragma omp simd simdlen(core::kHostVectorCells)
+    for (int jr = j0; jr < j1; ++jr) {
+      const Index c = g.linear(inner, jr, k);
+      // a solid face cell gets no state; its lane stores back what the state holds. The flags are
+      // loaded in every lane: under a condition GCC makes them masked loads it cannot vectorize
+      const Flag at_face = flags[c + to_face], at_inner = flags[c];
+      const unsigned keep = 0u - unsigned(flag_type(at_face) != kSolid);
+      const unsigned collided = 0u - unsigned(bulk.stores(at_inner));
+      float fs[L::Q], drho, jx, jy, jz;
+      bulk.load_inner(inner, jr, k, fs);
+      moments<L>(fs, drho, jx, jy, jz);
+      // where collided: the pairs swapped, the sponge's blend and F undone; elsewhere as loaded
+      float ud = drho, ux = -jx, uy = -jy, uz = -jz;
       if constexpr (Sponged) {
-        const float sigma = bulk.sponge.rate(g, inner, j, k), inv_stay = 1.0f / (1.0f - sigma);
-        const BlendTarget& t = bulk.sponge.target;
-        drho = (drho - sigma * (t.rho - 1.0f)) * inv_stay;
+        const float sigma = bulk.sponge.rate(g, inner, jr, k), inv_stay = 1.0f / (1.0f - sigma);
+        ud = (ud - sigma * drho_inf) * inv_stay;
         if constexpr (!Keep) {
-          jx = (jx - sigma * t.j[0]) * inv_stay, jy = (jy - sigma * t.j[1]) * inv_stay;
-          jz = (jz - sigma * t.j[2]) * inv_stay;
+          ux = (ux - sigma * jx_inf) * inv_stay, uy = (uy - sigma * jy_inf) * inv_stay;
+          uz = (uz - sigma * jz_inf) * inv_stay;
         }
       }
-      jx -= fx, jy -= fy, jz -= fz;
+      drho = select_bits(collided, ud, drho);
+      jx = select_bits(collided, ux - fx, jx), jy = select_bits(collided, uy - fy, jy);
+      jz = select_bits(collided, uz - fz, jz);
+      const float rho = 1.0f + drho, inv_rho = 1.0f / rho;
+      float* s = st + 4 * jr;
+      s[0] = select_bits(keep, rho, s[0]), s[1] = select_bits(keep, (jx + 0.5f * fx) * inv_rho, s[1]);
+      s[2] = select_bits(keep, (jy + 0.5f * fy) * inv_rho, s[2]);
+      s[3] = select_bits(keep, (jz + 0.5f * fz) * inv_rho, s[3]);
     }
-    const float rho = 1.0f + drho;
-    float* st = open.state + 4 * (open.offset[face] + j + Index(g.ny) * k);
-    st[0] = rho, st[1] = (jx + 0.5f * fx) / rho, st[2] = (jy + 0.5f * fy) / rho,
-    st[3] = (jz + 0.5f * fz) / rho;
   }
 
+  /// A row's two x ends, on a device and for the host's rows that rows() does not take. None of the
+  /// latter needs x_state_after: an x face's open cell makes its row batched() unless the row lies
+  /// on an open y or z face, whose rows' state is FacePrepass's.
   void operator()(int j, int k) const {
     const Grid& g = bulk.g;
     if (g.nx < 2) return;
-    if (x_after) x_state_after(0, j, k), x_state_after(1, j, k);
     const Index wrap = Index(g.nx - 1) * g.ox;
     end_cell(0, j, k, g.ox, wrap);
     end_cell(g.nx - 1, j, k, -wrap, -g.ox);
@@ -573,8 +599,7 @@ struct RowEndStep {
 #pragma omp simd
       for (int r = 0; r < n; ++r) bulk.update(g.nx - 1, j + r, k, -wrap, -g.ox, kEdge);
     }
-    if (x_after)
-      for (int r = 0; r < n; ++r) x_state_after(0, j + r, k), x_state_after(1, j + r, k);
+    if (x_after) x_state_after(0, j, k, n), x_state_after(1, j, k, n);
     if (opened[0]) open_x_end(0, j, k, n, g.ox, wrap);
     if (opened[1]) open_x_end(1, j, k, n, -wrap, -g.ox);
   }

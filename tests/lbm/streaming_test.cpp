@@ -143,10 +143,11 @@ static double quarter_turn_mismatch(const std::vector<Macro>& a, const std::vect
 // three-dimensional. Twice: the sponge relaxing towards the far field with no force, and keeping the
 // cell's momentum under a uniform force (the undoing of F and of the two blends).
 // 1.2e-7 measured in both. Faults planted in x_state_after were caught (worst mismatch, far-field
-// target / keep_momentum): j' not negated (the pairs taken as unswapped) 6.5e-2 / 6.2e-2, the inner
-// cell of x− taken at i = 2 4.6e-3 / 4.7e-3 and of x+ at nx − 3 1.0e-2 / 9.4e-3, the far-field
-// blend's σ j∞ left in 1.8e-3 (the first case only: the second keeps j), the density's blend left in
-// 4.8e-6 / 6.0e-6 (the smallest: ρ stays near ρ∞ here), F left in 1.7e-4 (the second case only).
+// target / keep_momentum): j' not negated (the pairs taken as unswapped) 6.5e-2 / 6.2e-2, the undoing
+// applied where the bulk has not collided and not where it has 6.4e-2 / 6.2e-2, the inner cell of x−
+// taken at i = 2 4.6e-3 / 4.7e-3 and of x+ at nx − 3 1.0e-2 / 9.4e-3, the far-field blend's σ j∞
+// left in 1.8e-3 (the first case only: the second keeps j), the density's blend left in 4.8e-6 /
+// 6.0e-6 (the smallest: ρ stays near ρ∞ here), F left in 1.7e-4 (the second case only).
 TEST(RowEnds, XFaceStateMatchesTheFacePrepassUnderAQuarterTurn) {
   const int nx = 13, ny = 10, nz = 9;
   for (const bool keep : {false, true}) {
