@@ -585,11 +585,12 @@ struct RowEndStep {
     const Grid& g = bulk.g;
     const Index wrap = Index(g.nx - 1) * g.ox;
     // an end where no cell of the rows would be stored (a far-field face's open cells) is not run
-    bool fluid[2] = {false, false}, opened[2] = {false, false};
+    bool fluid[2] = {false, false}, opened[2] = {false, false}, all_open[2] = {true, true};
     for (int r = 0; r < n; ++r)
       for (int e = 0; e < 2; ++e) {
         const Flag fl = bulk.flags[g.linear(e ? g.nx - 1 : 0, j + r, k)];
-        fluid[e] |= plain_end(fl), opened[e] |= flag_type(fl) == kOpen;
+        const bool is_open = flag_type(fl) == kOpen;
+        fluid[e] |= plain_end(fl), opened[e] |= is_open, all_open[e] &= is_open;
       }
     if (fluid[0]) {
 #pragma omp simd
@@ -600,8 +601,8 @@ struct RowEndStep {
       for (int r = 0; r < n; ++r) bulk.update(g.nx - 1, j + r, k, -wrap, -g.ox, kEdge);
     }
     if (x_after) x_state_after(0, j, k, n), x_state_after(1, j, k, n);
-    if (opened[0]) open_x_end(0, j, k, n, g.ox, wrap);
-    if (opened[1]) open_x_end(1, j, k, n, -wrap, -g.ox);
+    if (opened[0]) open_x_end(0, j, k, n, g.ox, wrap, all_open[0]);
+    if (opened[1]) open_x_end(1, j, k, n, -wrap, -g.ox, all_open[1]);
   }
 
   /// The open cells of x face `face` (x− 0, x+ 1) on rows j … j + n − 1 of plane k, none of them on
@@ -612,15 +613,20 @@ struct RowEndStep {
   /// x-faces-only frame at 64³ 1.10–1.15 times the forced periodic step; as vectors here 1.03–1.06
   /// (docs/BENCHMARKS.md, 2026-12-20). On the AMD hosts since (-march=znver1) GCC 12 leaves this loop
   /// scalar, its stores being a row apart (-fopt-info-vec, 2026-12-21), as it does the fluid x ends
-  /// of rows().
-  void open_x_end(int face, int j, int k, int n, Index xp, Index xm) const {
+  /// of rows(); on the Zen 5 host of 2026-12-23 (AVX-512) it vectorizes them all.
+  void open_x_end(int face, int j, int k, int n, Index xp, Index xm, bool all_open) const {
     if (open.profile) {
-      open_x_end<true>(face, j, k, n, xp, xm);
+      all_open ? open_x_end<true, true>(face, j, k, n, xp, xm)
+               : open_x_end<true, false>(face, j, k, n, xp, xm);
     } else {
-      open_x_end<false>(face, j, k, n, xp, xm);
+      all_open ? open_x_end<false, true>(face, j, k, n, xp, xm)
+               : open_x_end<false, false>(face, j, k, n, xp, xm);
     }
   }
-  template <bool Profile>
+  /// AllOpen: every end cell of the rows is open (the far field's rows off the ground), so every
+  /// lane stores and none loads what its slots held first: the frame's step at 128³ took 0.98–0.99 of
+  /// the masked one's in one process on the same solver (docs/BENCHMARKS.md, 2026-12-24).
+  template <bool Profile, bool AllOpen>
   void open_x_end(int face, int j, int k, int n, Index xp, Index xm) const {
     const Grid& g = bulk.g;
     const int i = face ? g.nx - 1 : 0;
@@ -633,7 +639,7 @@ struct RowEndStep {
     for (int r = 0; r < n; ++r) {
       const Index c = g.linear(i, j + r, k);
       put_open<Profile>(c, row_neighbours<L>(g, j + r, k, xp, xm), st + 4 * r, pr, r, t,
-                        0u - unsigned(flag_type(bulk.flags[c]) == kOpen));
+                        AllOpen ? ~0u : 0u - unsigned(flag_type(bulk.flags[c]) == kOpen));
     }
   }
 
