@@ -198,11 +198,19 @@ BenchRow bench_one(int size, int threads, double bandwidth, double min_seconds, 
 /// each has run min_seconds and 4 steps. The host's drift from second to second then hits the three
 /// alike: timed one after the other, for a second each, single rounds strayed by tens of per cent
 /// (2026-12-21: the sponge's own cost −15 … +42 % in five rounds of one process).
-std::vector<BenchRow> frame_round(int size, int threads, double bandwidth, double min_seconds) {
+/// The three are built in an order that turns with the round: where a case's arrays land in physical
+/// memory moved its step time by several per cent on the Zen 5 host of 2026-12-23 (the same binary
+/// gave the frame without its sponge +3 … +23 % from one process to the next while the rounds within
+/// one process agreed; its huge pages were whole in every case), and the allocator hands the freed
+/// arrays of one round to the first allocations of the next.
+std::vector<BenchRow> frame_round(int size, int threads, double bandwidth, double min_seconds, int round) {
   omp_set_num_threads(threads);
   const Setup setups[3] = {Setup::PeriodicForced, Setup::Frame, Setup::FrameNoSponge};
-  std::vector<std::unique_ptr<BenchCase<lbm::D3Q19>>> cases;
-  for (Setup s : setups) cases.push_back(std::make_unique<BenchCase<lbm::D3Q19>>(size, s));
+  std::vector<std::unique_ptr<BenchCase<lbm::D3Q19>>> cases(3);
+  for (int m = 0; m < 3; ++m) {
+    const int c = (m + round) % 3;
+    cases[c] = std::make_unique<BenchCase<lbm::D3Q19>>(size, setups[c]);
+  }
   const auto done = [&] {
     for (const auto& c : cases)
       if (c->seconds() < min_seconds || c->steps() < 4) return false;
@@ -245,7 +253,7 @@ std::vector<BenchRow> run_bench(const BenchOptions& o) {
       if (std::abs(n - 128) < std::abs(size - 128)) size = n;
     const int t = *std::max_element(o.threads.begin(), o.threads.end());
     for (int pair = 0; pair < o.frame_rounds; ++pair)
-      for (BenchRow& r : frame_round(size, t, bandwidth[t], o.min_seconds)) {
+      for (BenchRow& r : frame_round(size, t, bandwidth[t], o.min_seconds, pair)) {
         r.pair = pair + 1;
         core::log_info("bench: frame round {}: D3Q19 {}^3 {} {:.1f} MLUPS", pair + 1, size, r.setup, r.mlups);
         rows.push_back(r);
