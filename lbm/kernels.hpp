@@ -624,8 +624,8 @@ struct RowEndStep {
     }
   }
   /// AllOpen: every end cell of the rows is open (the far field's rows off the ground), so every
-  /// lane stores and none loads what its slots held first: the frame's step at 128³ took 0.98–0.99 of
-  /// the masked one's in one process on the same solver (docs/BENCHMARKS.md, 2026-12-24).
+  /// lane stores and none loads what its slots held first: the frame's step at 128³ took 0.96–0.99 of
+  /// the masked one's in one process on the same solver, six measures (docs/BENCHMARKS.md, 2026-12-24).
   template <bool Profile, bool AllOpen>
   void open_x_end(int face, int j, int k, int n, Index xp, Index xm) const {
     const Grid& g = bulk.g;
