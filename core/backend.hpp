@@ -83,8 +83,12 @@ void for_each_cell(B, Box3 b, F f) {
 }
 
 /// Cells per vector of the host's row loops: 8 floats fill an AVX2 register, what GCC 12 picks for
-/// the bulk step with -march=native on AVX2 and AVX-512 machines (it prefers 256-bit vectors); on a
-/// narrower ISA a block is two vectors or more and stays right, only a little less tight.
+/// the bulk step with -march=native on AVX2 machines and on the AVX-512 Intel ones seen (it prefers
+/// 256-bit vectors there); on a narrower ISA a block is two vectors or more and stays right, only a
+/// little less tight. On the Zen 5 host of 2026-12-23 (AVX-512; GCC 12 tunes for it as znver3) it
+/// compiles the bulk's main loop to 512-bit vectors with a 256-bit remainder, and the loops over
+/// a batch of rows take simdlen(8) where they must reach their vector body (objdump and
+/// -fopt-info-vec; what 16 cells a block would give there is not measured).
 inline constexpr int kHostVectorCells = 8;
 
 namespace detail {
