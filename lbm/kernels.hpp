@@ -340,8 +340,8 @@ struct RowEndStep {
   bool x_after = false;
 
   /// Before the row's bulk loop, while the cell one in from the x− end still holds its pre-step
-  /// populations (no other cell touches them in esoteric pull): the state the x− face's open cells
-  /// read (x_face_state), unless x_after; the x+ face's comes in before_last_block.
+  /// populations (no other cell touches them in esoteric pull): on a device (not x_after) the state
+  /// the x− face's open cells read (x_face_state); the x+ face's comes in before_last_block.
   /// A row of an open y or z face instead has its cells (all open or solid between the x ends,
   /// commit_geometry makes them so) written here by open_row; true then, and the row's bulk loop is
   /// skipped. So is a row solid between its x ends (the ground's layers): the bulk would store back
@@ -456,10 +456,11 @@ struct RowEndStep {
     }
   }
 
-  /// The x+ face's state (x_face_state), when the row's last cells have not been updated yet but
-  /// the others have: read before the row's loop, its cell at the far end made the row's accesses
-  /// jump ahead and back, and the hardware prefetcher stopped streaming the row (the far-field frame
-  /// at 128³ took 1.26 times the forced periodic step instead of 1.11; docs/BENCHMARKS.md).
+  /// A device's x+ face state (x_face_state; the host finds both x faces' after the rows,
+  /// x_state_after), when the row's last cells have not been updated yet but the others have: read
+  /// before the row's loop, its cell at the far end made the row's accesses jump ahead and back, and
+  /// the hardware prefetcher stopped streaming the row (the far-field frame at 128³ took 1.26 times
+  /// the forced periodic step instead of 1.11; docs/BENCHMARKS.md).
   void before_last_block(int j, int k) const {
     if (!x_after) x_face_state(1, j, k);
   }
