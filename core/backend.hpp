@@ -101,6 +101,14 @@ concept HasRowBatch = requires(const E& e, int j, int k, int n) {
   { e.batched(j, k) } -> std::convertible_to<bool>;
 };
 
+/// A row-end functor with a host hook after each row: ends.after_row(j, k) right after the row's cells
+/// (or after begin where it has skipped them), before the row joins a batch (HasRowBatch), by the
+/// thread that ran the row and while its data are in cache. A device never calls it.
+template <class E>
+concept HasAfterRow = requires(const E& e, int j, int k) {
+  e.after_row(j, k);
+};
+
 /// The host's pending run of consecutive finished rows of one plane, handed to ends.rows when it
 /// holds a vector's worth or the next row does not continue it.
 struct RowBatch {
@@ -165,7 +173,9 @@ GYRO_INLINE void row_in_blocks(const F& f, int i0, int i1, int j, int k, const H
 /// kHostVectorCells at a time, consecutive rows of one plane, after all their cells and while they
 /// are still in L2: it can vectorize across them what it cannot along a row (the periodic x-end
 /// cells: one vector for 8 rows took the periodic step at 128³ from 1.0 to 0.86 of its time,
-/// docs/BENCHMARKS.md). On a device as three kernels: begin and before_last_block, the cells, ends.
+/// docs/BENCHMARKS.md). An `ends` with after_row(j, k) (detail::HasAfterRow) has it called on the
+/// host right after each row's cells. On a device as three kernels: begin and before_last_block, the
+/// cells, ends.
 ///
 /// Until 2026-12-20 begin could also hand a stretch of the row to a second, leaner functor (the
 /// cells off the sponge layer); measured slower than one functor on the whole row (docs/BENCHMARKS.md,
@@ -213,6 +223,7 @@ void for_each_cell_with_row_ends(B, Box3 b, F f, E ends) {
           } else {
             detail::row_in_blocks(fl, i0, i1, j, k, [&el, j, k] { el.before_last_block(j, k); });
           }
+          if constexpr (detail::HasAfterRow<E>) el.after_row(j, k);
           if constexpr (detail::HasRowBatch<E>) {
             if (el.batched(j, k)) {
               batch.add(el, j, k);

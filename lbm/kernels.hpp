@@ -6,11 +6,13 @@
 ///                its two x ends: y/z wrap is resolved once per row, x neighbours are n ± 1, so the host
 ///                backend vectorizes it with contiguous loads;
 ///   RowEndStep   the two x ends of each row, right after the row's bulk loop (the bulk's update with
-///                the x wrap, or an open cell's equilibrium);
+///                the x wrap, or an open cell's equilibrium), and the open y and z faces' rows (on the
+///                host right after their inner row, with the state found there);
 ///   SpecialStep  the sparse list of every other non-solid cell (open far-field faces off the x ends,
 ///                sparse forces; the sponge and wall links too where a cell is also one of these);
 ///   FacePrepass  macroscopic state next to each open face, read before the step (zero-gradient and
-///                density extrapolation);
+///                density extrapolation): a device's way; the host finds it in the row pass and keeps
+///                only the x faces' edge cells off the open y and z faces here;
 ///   read_cell    pre-collision populations of any cell (sampling, diagnostics), walls included;
 ///   RefillKernel equilibrium written into cells the ground has just uncovered.
 #include <cstdint>
@@ -60,6 +62,14 @@ struct OpenFaces {
 };
 
 using core::select_bits;
+
+/// The macroscopic state an open face cell reads of the cell one in (OpenFaces::state holds 4 floats
+/// a face cell in this order), by value: a pointer to a local one keeps GCC 12 from vectorizing the
+/// loops that pass it (the local array becomes a per-lane array in memory).
+struct FaceState {
+  float rho, ux, uy, uz;
+  static FaceState at(const float* s) { return {s[0], s[1], s[2], s[3]}; }
+};
 
 inline int min_of(int a, int b) { return a < b ? a : b; }
 
@@ -302,6 +312,15 @@ struct BulkStep {
   }
 };
 
+/// One step inwards along `axis` from a = 0 or n − 1 where that face is open (n ≥ 3): the index of
+/// the interior cell whose state an open face cell reads.
+inline int inward(const OpenFaces& open, int a, int n, int axis) {
+  if (n < 3) return a;
+  if (a == 0 && open.kind[2 * axis] != 0) return 1;
+  if (a == n - 1 && open.kind[2 * axis + 1] != 0) return n - 2;
+  return a;
+}
+
 /// The equilibrium populations an open cell sends: (ρ, u) from its face's kind, the face state that
 /// FacePrepass left and the face's profile.
 inline void open_cell_state(const OpenFaces& open, const Grid& g, int i, int j, int k, const float* force,
@@ -338,19 +357,25 @@ struct RowEndStep {
   // the host's way: the x faces' state found after the rows' bulk loops (x_state_after), not in
   // begin and before_last_block. The solver sets it on the host backend only
   bool x_after = false;
+  // the host's way for the open y and z faces' rows: written after their inner row (after_row), their
+  // state found there (open_row_after), not by FaceRowPrepass before the step. The solver sets it on
+  // the host backend where every axis has 3 cells or more
+  bool rows_after = false;
 
   /// Before the row's bulk loop, while the cell one in from the x− end still holds its pre-step
   /// populations (no other cell touches them in esoteric pull): on a device (not x_after) the state
   /// the x− face's open cells read (x_face_state); the x+ face's comes in before_last_block.
   /// A row of an open y or z face instead has its cells (all open or solid between the x ends,
-  /// commit_geometry makes them so) written here by open_row; true then, and the row's bulk loop is
-  /// skipped. So is a row solid between its x ends (the ground's layers): the bulk would store back
-  /// every population it loads there. Returns whether the row's bulk loop is skipped.
+  /// commit_geometry makes them so) written here by open_row (on the host with rows_after, by the
+  /// hook after its inner row); true then, and the row's bulk loop is skipped. So is a row solid between its
+  /// x ends (the ground's layers): the bulk would store back every population it loads there. Returns whether
+  /// the row's bulk loop is skipped.
   bool begin(int j, int k) const {
     const Index row = j + Index(bulk.g.ny) * k;
     const unsigned types = row_types[row];
     const int face = row_face(j, k);
     if (face >= 0) {
+      if (rows_after) return true;  // written after its inner row (after_row)
       if (types == 1u << kOpen) {
         open_row<false>(face, j, k);
       } else if (types != 1u << kSolid) {
@@ -398,7 +423,7 @@ struct RowEndStep {
 #pragma omp simd
     for (int i = 1; i < g.nx - 1; ++i) {
       const Index n = base + i;
-      put_open<Profile>(n, nb, st + 4 * i, pr, i, t,
+      put_open<Profile>(n, nb, FaceState::at(st + 4 * i), pr, i, t,
                         0u - unsigned(!Mixed || flag_type(bulk.flags[n]) == kOpen));
     }
   }
@@ -434,16 +459,16 @@ struct RowEndStep {
   /// Profile is a template argument and not a test on pr: GCC 12 leaves the loop-invariant test in
   /// the loop, and the loads under it keep the loop from vectorizing.
   template <bool Profile>
-  GYRO_INLINE void put_open(Index n, const Neighbours<L>& nb, const float* s, const float* pr, int m,
+  GYRO_INLINE void put_open(Index n, const Neighbours<L>& nb, FaceState s, const float* pr, int m,
                             const OpenTerms& t, unsigned keep) const {
     const Index N = bulk.g.slot;
     float* f = bulk.f;
     float ux = t.ux, uy = t.uy, uz = t.uz;
     if constexpr (Profile) ux += pr[3 * m], uy += pr[3 * m + 1], uz += pr[3 * m + 2];
-    const float rho = t.take_rho * s[0] + (1.0f - t.take_rho) * t.rho_inf;
-    ux = t.take_u * (s[1] + t.fx) + (1.0f - t.take_u) * ux;
-    uy = t.take_u * (s[2] + t.fy) + (1.0f - t.take_u) * uy;
-    uz = t.take_u * (s[3] + t.fz) + (1.0f - t.take_u) * uz;
+    const float rho = t.take_rho * s.rho + (1.0f - t.take_rho) * t.rho_inf;
+    ux = t.take_u * (s.ux + t.fx) + (1.0f - t.take_u) * ux;
+    uy = t.take_u * (s.uy + t.fy) + (1.0f - t.take_u) * uy;
+    uz = t.take_u * (s.uz + t.fz) + (1.0f - t.take_u) * uz;
     float fs[L::Q];
     equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
     f[n] = select_bits(keep, fs[0], f[n]);
@@ -480,16 +505,10 @@ struct RowEndStep {
   }
 
   /// x_face_state of x face `face` for rows j … j + n − 1 of plane k (rows()), found after their
-  /// bulk loops from what the cell one in from the face holds then, as one vector across the rows
-  /// (host only: x_after). The macroscopic state is the same. Where the bulk has collided the cell
-  /// (BulkStep::stores), its pairs are stored swapped (j' = −Σ c f as loaded), and the collision
-  /// keeps ρ and moves j by F; the sponge's blend f'' = (1 − σ) f' + σ g is undone on both:
-  /// δρ = (δρ'' − σ δρ∞)/(1 − σ), and j = (j'' − σ j∞)/(1 − σ) − F towards the far field or
-  /// j = j'' − F with keep_momentum (collide: Σ f'' and Σ c f''). σ < 1 on a cell one in from the
-  /// face (Sponge::rate_at: distance ≥ 1, strength ≤ 1). Elsewhere (solid; special, not collided yet)
-  /// the populations are the pre-step ones. Equal to x_face_state's to float rounding: the
-  /// quarter-turn test RowEnds.XFaceStateMatchesTheFacePrepassUnderAQuarterTurn compares the x faces
-  /// with the y faces' pre-pass, with either sponge target and a force.
+  /// bulk loops from what the cell one in from the face holds then (state_after), as one vector
+  /// across the rows (host only: x_after). The quarter-turn test
+  /// RowEnds.XFaceStateMatchesTheFacePrepassUnderAQuarterTurn compares the x faces with the y faces,
+  /// with either sponge target and a force.
   /// Why after, and why a vector (docs/BENCHMARKS.md, Zen 5 host with AVX-512, 128³): read before the
   /// row's loop (x−), while the row's first cache lines are not in yet, the state cost more than all
   /// the rest of the frame's boundary work (frame without its sponge +31–35 % over the forced
@@ -505,15 +524,7 @@ struct RowEndStep {
     const int inner = face ? g.nx - 2 : 1;
     const Index to_face = face ? g.ox : -g.ox;  // from the inner cell to the face cell
     const Flag* flags = bulk.flags;
-    // as locals: read through the functor in the loop, GCC 12 reloads float members after every
-    // float store and does not vectorize it (see OpenTerms)
-    const float fx = Force ? bulk.p.force[0] : 0.0f, fy = Force ? bulk.p.force[1] : 0.0f,
-                fz = Force ? bulk.p.force[2] : 0.0f;
-    float drho_inf = 0.0f, jx_inf = 0.0f, jy_inf = 0.0f, jz_inf = 0.0f;
-    if constexpr (Sponged) {
-      const BlendTarget& t = bulk.sponge.target;
-      drho_inf = t.rho - 1.0f, jx_inf = t.j[0], jy_inf = t.j[1], jz_inf = t.j[2];
-    }
+    const UndoTerms u = undo_terms();
     float* st = open.state + 4 * (open.offset[face] + Index(g.ny) * k);  // plane index j + ny k
     // 8 lanes, as a batch holds at most kHostVectorCells rows: with the 16 GCC picks on an AVX-512
     // host (-march=native) a batch would never reach the vector body, only the scalar remainder
@@ -522,39 +533,168 @@ struct RowEndStep {
       const Index c = g.linear(inner, jr, k);
       // a solid face cell gets no state; its lane stores back what the state holds. The flags are
       // loaded in every lane: under a condition GCC makes them masked loads it cannot vectorize
-      const Flag at_face = flags[c + to_face], at_inner = flags[c];
+      const Flag at_face = flags[c + to_face];
       const unsigned keep = 0u - unsigned(flag_type(at_face) != kSolid);
-      const unsigned collided = 0u - unsigned(bulk.stores(at_inner));
-      float fs[L::Q], drho, jx, jy, jz;
+      float fs[L::Q];
       bulk.load_inner(inner, jr, k, fs);
-      moments<L>(fs, drho, jx, jy, jz);
-      // where collided: the pairs swapped, the sponge's blend and F undone; elsewhere as loaded
-      float ud = drho, ux = -jx, uy = -jy, uz = -jz;
-      if constexpr (Sponged) {
-        const float sigma = bulk.sponge.rate(g, inner, jr, k), inv_stay = 1.0f / (1.0f - sigma);
-        ud = (ud - sigma * drho_inf) * inv_stay;
-        if constexpr (!Keep) {
-          ux = (ux - sigma * jx_inf) * inv_stay, uy = (uy - sigma * jy_inf) * inv_stay;
-          uz = (uz - sigma * jz_inf) * inv_stay;
-        }
-      }
-      drho = select_bits(collided, ud, drho);
-      jx = select_bits(collided, ux - fx, jx), jy = select_bits(collided, uy - fy, jy);
-      jz = select_bits(collided, uz - fz, jz);
-      const float rho = 1.0f + drho, inv_rho = 1.0f / rho;
+      const FaceState in = state_after(fs, flags[c], Sponged ? bulk.sponge.rate(g, inner, jr, k) : 0.0f, u);
       float* s = st + 4 * jr;
-      s[0] = select_bits(keep, rho, s[0]), s[1] = select_bits(keep, (jx + 0.5f * fx) * inv_rho, s[1]);
-      s[2] = select_bits(keep, (jy + 0.5f * fy) * inv_rho, s[2]);
-      s[3] = select_bits(keep, (jz + 0.5f * fz) * inv_rho, s[3]);
+      s[0] = select_bits(keep, in.rho, s[0]), s[1] = select_bits(keep, in.ux, s[1]);
+      s[2] = select_bits(keep, in.uy, s[2]), s[3] = select_bits(keep, in.uz, s[3]);
+    }
+  }
+
+  /// What state_after undoes, as locals of the loop that calls it: read through the functor in the
+  /// loop, GCC 12 reloads float members after every float store and does not vectorize it (see
+  /// OpenTerms). The uniform force F (Force) and the sponge's target δρ∞, j∞ (Sponged), else 0.
+  struct UndoTerms {
+    float fx, fy, fz;
+    float drho_inf, jx_inf, jy_inf, jz_inf;
+  };
+  UndoTerms undo_terms() const {
+    UndoTerms u{0, 0, 0, 0, 0, 0, 0};
+    if constexpr (Force) u.fx = bulk.p.force[0], u.fy = bulk.p.force[1], u.fz = bulk.p.force[2];
+    if constexpr (Sponged) {
+      const BlendTarget& t = bulk.sponge.target;
+      u.drho_inf = t.rho - 1.0f, u.jx_inf = t.j[0], u.jy_inf = t.j[1], u.jz_inf = t.j[2];
+    }
+    return u;
+  }
+
+  /// The state FacePrepass reads from a cell — ρ and u = (j + F/2)/ρ of its pre-step populations —
+  /// found after its row's bulk loop from what the cell holds then: fs as load_cell loads them, fl
+  /// its flags, sigma its sponge rate (Sponged). Where the bulk has collided the cell
+  /// (BulkStep::stores), its pairs are stored swapped (j' = −Σ c f as loaded), and the collision
+  /// keeps ρ and moves j by F; the sponge's blend f'' = (1 − σ) f' + σ g is undone on both:
+  /// δρ = (δρ'' − σ δρ∞)/(1 − σ), and j = (j'' − σ j∞)/(1 − σ) − F towards the far field or
+  /// j = j'' − F with keep_momentum (collide: Σ f'' and Σ c f''). σ < 1 on a cell one in from a
+  /// face (Sponge::rate_at: distance ≥ 1, strength ≤ 1). Elsewhere (solid; special, not collided
+  /// yet) the populations are the pre-step ones. Equal to FacePrepass's to float rounding (the
+  /// tests RowEnds.*UnderAQuarterTurn and RowEnds.FaceRowsWrittenAfterTheirInnerRowMatch…).
+  GYRO_INLINE FaceState state_after(const float (&fs)[L::Q], Flag fl, float sigma, const UndoTerms& u) const {
+    const unsigned collided = 0u - unsigned(bulk.stores(fl));
+    float drho, jx, jy, jz;
+    moments<L>(fs, drho, jx, jy, jz);
+    // where collided: the pairs swapped, the sponge's blend and F undone; elsewhere as loaded
+    float ud = drho, ux = -jx, uy = -jy, uz = -jz;
+    if constexpr (Sponged) {
+      const float inv_stay = 1.0f / (1.0f - sigma);
+      ud = (ud - sigma * u.drho_inf) * inv_stay;
+      if constexpr (!Keep) {
+        ux = (ux - sigma * u.jx_inf) * inv_stay, uy = (uy - sigma * u.jy_inf) * inv_stay;
+        uz = (uz - sigma * u.jz_inf) * inv_stay;
+      }
+    }
+    drho = select_bits(collided, ud, drho);
+    jx = select_bits(collided, ux - u.fx, jx), jy = select_bits(collided, uy - u.fy, jy);
+    jz = select_bits(collided, uz - u.fz, jz);
+    const float rho = 1.0f + drho, inv_rho = 1.0f / rho;
+    return {rho, (jx + 0.5f * u.fx) * inv_rho, (jy + 0.5f * u.fy) * inv_rho, (jz + 0.5f * u.fz) * inv_rho};
+  }
+
+  /// The host's hook after row (j, k) (core::for_each_cell_with_row_ends, with rows_after): the
+  /// open y and z faces' rows whose inner row (FacePrepass's inward along y and z) is this one are
+  /// written now, their state found from this row as it is after its bulk loop (open_row_after):
+  /// up to three rows, (0, k) or (ny − 1, k) on a y face, (j, 0) or (j, nz − 1) on a z face, and the
+  /// edge row on both. A face row is on no other row's list, and its own begin skips it; its open
+  /// cells write their own slots only, which no other row touches, so which thread runs it and when
+  /// does not matter. Its x ends too (ends_after), and its own operator() leaves them.
+  void after_row(int j, int k) const {
+    if (!rows_after) return;
+    const Grid& g = bulk.g;
+    if (row_face(j, k) >= 0) return;           // a face row is no inner row (every axis has 3 cells or more)
+    int js[3] = {j, j, j}, ks[3] = {k, k, k};  // three where the axis has 3 cells, both faces open
+    int nj = 1, nk = 1;
+    if (j == 1 && open.kind[2] != 0) js[nj++] = 0;
+    if (j == g.ny - 2 && open.kind[3] != 0) js[nj++] = g.ny - 1;
+    if (k == 1 && open.kind[4] != 0) ks[nk++] = 0;
+    if (k == g.nz - 2 && open.kind[5] != 0) ks[nk++] = g.nz - 1;
+    for (int a = 0; a < nj; ++a)
+      for (int b = 0; b < nk; ++b) {
+        if (a == 0 && b == 0) continue;  // the row itself
+        const int jf = js[a], kf = ks[b];
+        const unsigned types = row_types[jf + Index(g.ny) * kf];
+        if (types == 1u << kSolid) continue;
+        const int face = row_face(jf, kf);
+        if (types == 1u << kOpen) {
+          open.profile ? open_row_after<false, true>(face, jf, kf, j, k)
+                       : open_row_after<false, false>(face, jf, kf, j, k);
+        } else {
+          open.profile ? open_row_after<true, true>(face, jf, kf, j, k)
+                       : open_row_after<true, false>(face, jf, kf, j, k);
+        }
+        ends_after(jf, kf, j, k);
+      }
+  }
+
+  /// The two x ends of face row (j, k) with rows_after, right after its cells (after_row), where
+  /// open: their state found from inner row (ji, ki) as it is now (state_after) and put in the face
+  /// state, then written as end_cell writes them. The inner cell is one in along every open axis
+  /// (FacePrepass's): the inner row's cell 1 or nx − 2, or with x periodic its end cell, which is not
+  /// updated yet (the inner row's ends run in its batch, after this hook), hence its wrapped x
+  /// neighbours. Two scalar cells a row, in the pass: as FacePrepass's scalar entries they were a pass
+  /// of their own over the lattice's edges, 1 % of the frame's bulk pass at 128³ (docs/BENCHMARKS.md).
+  void ends_after(int j, int k, int ji, int ki) const {
+    const Grid& g = bulk.g;
+    const Index wrap = Index(g.nx - 1) * g.ox;
+    const UndoTerms u = undo_terms();
+    for (int e = 0; e < 2; ++e) {
+      const int i = e ? g.nx - 1 : 0;
+      if (flag_type(bulk.flags[g.linear(i, j, k)]) != kOpen) continue;
+      Index plane = 0;
+      const int face = open.face_of(g, i, j, k, plane);
+      const int ii = inward(open, i, g.nx, 0);
+      const Index xp = ii == g.nx - 1 ? -wrap : g.ox, xm = ii == 0 ? wrap : -g.ox;
+      const Index c = g.linear(ii, ji, ki);
+      float fs[L::Q];
+      bulk.load(c, row_neighbours<L>(g, ji, ki, xp, xm), fs);
+      const FaceState st =
+          state_after(fs, bulk.flags[c], Sponged ? bulk.sponge.rate(g, ii, ji, ki) : 0.0f, u);
+      float* s = open.state + 4 * (open.offset[face] + plane);
+      s[0] = st.rho, s[1] = st.ux, s[2] = st.uy, s[3] = st.uz;
+      write_open(i, j, k);
+    }
+  }
+
+  /// open_row of face row (j, k), its state found from inner row (ji, ki) after that row's bulk loop
+  /// (state_after), cell by cell in one loop: the state never goes to memory. With FaceRowPrepass
+  /// before the step, the face rows' state was a pass of its own over their inner rows, 3.5 % of
+  /// the frame's bulk pass at 128³ on the Zen 5 host (docs/BENCHMARKS.md).
+  template <bool Mixed, bool Profile>
+  void open_row_after(int face, int j, int k, int ji, int ki) const {
+    const Grid& g = bulk.g;
+    const Neighbours<L> nb = row_neighbours<L>(g, j, k, g.ox, -g.ox);
+    // an inner row is off the open faces, not off the periodic ones: it may wrap along y or z
+    const Neighbours<L> inner_nb = row_neighbours<L>(g, ji, ki, g.ox, -g.ox);
+    // the face plane's index of cell (i, j, k) is i + row
+    const Index row = open.offset[face] + (face < 4 ? Index(g.nx) * k : Index(g.nx) * j);
+    const float* pr = Profile ? open.profile + 3 * row : nullptr;
+    const OpenTerms t = open_terms(face);
+    const UndoTerms u = undo_terms();
+    const Index base = g.linear(0, j, k), inner = g.linear(0, ji, ki);
+    const Flag* flags = bulk.flags;
+    // as locals: read through the functor in the loop, GCC 12 does not hoist them past the loop's
+    // float stores (the functor holds floats) and does not vectorize it (see OpenTerms)
+    const float* f = bulk.f;
+    const Index N = g.slot;
+    const float* rates =
+        Sponged ? bulk.sponge.rates + Index(bulk.sponge.row_class(g, ji, ki)) * g.nx : nullptr;
+#pragma omp simd
+    for (int i = 1; i < g.nx - 1; ++i) {
+      float fs[L::Q];
+      load_cell<L, Odd>(f, N, inner + i, inner_nb, fs);
+      put_open<Profile>(base + i, nb, state_after(fs, flags[inner + i], Sponged ? rates[i] : 0.0f, u), pr, i,
+                        t, 0u - unsigned(!Mixed || flag_type(flags[base + i]) == kOpen));
     }
   }
 
   /// A row's two x ends, on a device and for the host's rows that rows() does not take. None of the
   /// latter needs x_state_after: an x face's open cell makes its row batched() unless the row lies
-  /// on an open y or z face, whose rows' state is FacePrepass's.
+  /// on an open y or z face, whose ends' state is FacePrepass's, or with rows_after ends_after's,
+  /// which has written them already.
   void operator()(int j, int k) const {
     const Grid& g = bulk.g;
-    if (g.nx < 2) return;
+    if (g.nx < 2 || (rows_after && row_face(j, k) >= 0)) return;
     const Index wrap = Index(g.nx - 1) * g.ox;
     end_cell(0, j, k, g.ox, wrap);
     end_cell(g.nx - 1, j, k, -wrap, -g.ox);
@@ -639,7 +779,7 @@ struct RowEndStep {
 #pragma omp simd
     for (int r = 0; r < n; ++r) {
       const Index c = g.linear(i, j + r, k);
-      put_open<Profile>(c, row_neighbours<L>(g, j + r, k, xp, xm), st + 4 * r, pr, r, t,
+      put_open<Profile>(c, row_neighbours<L>(g, j + r, k, xp, xm), FaceState::at(st + 4 * r), pr, r, t,
                         AllOpen ? ~0u : 0u - unsigned(flag_type(bulk.flags[c]) == kOpen));
     }
   }
@@ -721,15 +861,6 @@ struct SpecialStep {
     write_cell<L, Odd>(f, g, i, j, k, fs);
   }
 };
-
-/// One step inwards along `axis` from a = 0 or n − 1 where that face is open (n ≥ 3): the index of
-/// the interior cell whose state an open face cell reads.
-inline int inward(const OpenFaces& open, int a, int n, int axis) {
-  if (n < 3) return a;
-  if (a == 0 && open.kind[2 * axis] != 0) return 1;
-  if (a == n - 1 && open.kind[2 * axis + 1] != 0) return n - 2;
-  return a;
-}
 
 /// For each face cell of the open faces: the macroscopic state of the nearest interior cell.
 /// `face_cells` lists, per entry, the face index in the low 3 bits and the plane index above them.

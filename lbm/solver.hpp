@@ -35,6 +35,11 @@ struct SolverConfig {
   // the density and the non-equilibrium part but takes no momentum out, for faces that a jet or a
   // wake crosses (hover), where the flow at the face is not u∞
   bool sponge_keeps_momentum = false;
+  // the open faces' state (what Inflow and Outflow cells read of the cell one in) found before the
+  // step on every face (FacePrepass, and the row-end kernel before each row), as a device finds it,
+  // instead of after the inner cells' rows (the host's way, RowEndStep's x_after and rows_after):
+  // the reference the tests compare the host's way with; the same flow to float rounding
+  bool face_state_before_step = false;
   int watchdog_every = 100;  // steps between health checks (0 = never)
   double watchdog_rho_min = 0.7, watchdog_rho_max = 1.3;
 };
@@ -211,6 +216,19 @@ class Solver {
   std::vector<GroundLinkRow> take_ground_rows(std::vector<WallLink>& table) const;
   /// Bit f (x− 0, x+ 1) set where the x face's state is found by the row-end kernel: an open face
   /// that reads the inner cell (not Equilibrium), with an inner cell one in (nx ≥ 3).
+  /// Whether the host writes the open y and z faces' rows after their inner rows (RowEndStep::
+  /// rows_after), finding their state there, not in FaceRowPrepass: with 3 cells or more on every
+  /// axis, where every face row's inner row is an interior row.
+  bool face_rows_after() const {
+    return !B::on_device && !cfg_.face_state_before_step && grid_.nx >= 3 && grid_.ny >= 3 && grid_.nz >= 3;
+  }
+  /// Whether row (j, k) lies on an open y or z face (RowEndStep::row_face).
+  bool on_face_row(int j, int k) const {
+    return (cfg_.faces[2] != FaceKind::Periodic && j == 0) ||
+           (cfg_.faces[3] != FaceKind::Periodic && j == grid_.ny - 1) ||
+           (cfg_.faces[4] != FaceKind::Periodic && k == 0) ||
+           (cfg_.faces[5] != FaceKind::Periodic && k == grid_.nz - 1);
+  }
   int x_face_state_by_rows() const {
     int bits = 0;
     for (int f = 0; f < 2; ++f)

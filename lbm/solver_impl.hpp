@@ -405,6 +405,9 @@ void Solver<L, B>::commit_geometry() {
           continue;
         // the y and z faces between the x ends: FaceRowPrepass, a row at a time
         if (a > 0 && x[0] >= 1 && x[0] <= n[0] - 2) continue;
+        // the x ends of the y and z faces' rows, where those are written after their inner rows
+        // (RowEndStep::ends_after)
+        if (face_rows_after() && (x[0] == 0 || x[0] == n[0] - 1) && on_face_row(x[1], x[2])) continue;
         entries.push_back((p << 3) | f);
       }
     // the rows of a y or z face, but those solid throughout
@@ -754,7 +757,8 @@ void Solver<L, B>::step() {
       core::for_each_index(backend, face_entry_count_, k);
     });
   }
-  if (face_row_count_ > 0) {
+  const bool rows_after = face_rows_after();
+  if (face_row_count_ > 0 && !rows_after) {
     const Index* rows = face_rows_.data();
     with_parity(odd, [&]<bool Odd>() {
       FaceRowPrepass<L, Odd> k{f, flags, rows, g, open, {p.force[0], p.force[1], p.force[2]}};
@@ -772,7 +776,7 @@ void Solver<L, B>::step() {
   const bool has_force = p.force[0] != 0.0f || p.force[1] != 0.0f || p.force[2] != 0.0f;
   const int x_rows = x_face_state_by_rows();
   // the host finds the x faces' state after the rows (RowEndStep::x_after)
-  const bool after = !B::on_device;
+  const bool after = !B::on_device && !cfg_.face_state_before_step;
   const std::uint8_t* row_types = row_types_.data();
   dispatch(odd, [&]<bool Les, bool Odd>() {
     t0 = now();
@@ -787,16 +791,18 @@ void Solver<L, B>::step() {
         const BulkStep<L, Les, Odd, true, true, Keep> bulk{f, flags, g, p, sp};
         core::for_each_cell_with_row_ends(
             backend, box, bulk,
-            RowEndStep<L, Les, Odd, true, true, Keep>{bulk, open, row_types, x_rows, after});
+            RowEndStep<L, Les, Odd, true, true, Keep>{bulk, open, row_types, x_rows, after, rows_after});
       });
     } else if (has_force || detail::kFewKernelsFor<B>) {
       const BulkStep<L, Les, Odd, true> bulk{f, flags, g, p, {}};
-      core::for_each_cell_with_row_ends(backend, box, bulk,
-                                        RowEndStep<L, Les, Odd, true>{bulk, open, row_types, x_rows, after});
+      core::for_each_cell_with_row_ends(
+          backend, box, bulk,
+          RowEndStep<L, Les, Odd, true>{bulk, open, row_types, x_rows, after, rows_after});
     } else if constexpr (!detail::kFewKernelsFor<B>) {
       const BulkStep<L, Les, Odd, false> bulk{f, flags, g, p, {}};
-      core::for_each_cell_with_row_ends(backend, box, bulk,
-                                        RowEndStep<L, Les, Odd, false>{bulk, open, row_types, x_rows, after});
+      core::for_each_cell_with_row_ends(
+          backend, box, bulk,
+          RowEndStep<L, Les, Odd, false>{bulk, open, row_types, x_rows, after, rows_after});
     }
     const TimePoint t1 = now();
     profile_.bulk += since(t0);

@@ -135,7 +135,8 @@ static double quarter_turn_mismatch(const std::vector<Macro>& a, const std::vect
 // The x faces' state off their edges is found by the row-end kernel: on the host after the rows'
 // bulk loops, undoing the collision's and the sponge's change of the inner cell's moments
 // (RowEndStep::x_state_after), on a device before the row and before its last block (RowEndStep::
-// begin, before_last_block). The y faces' is found by the face pre-pass before the step.
+// begin, before_last_block). The y faces' is found after their inner rows on the host (RowEndStep::
+// after_row), by the face pre-pass before the step on a device.
 // The lattice is symmetric under a quarter turn about z, so a far-field case and its turned copy —
 // x faces become y faces — must give the same flow to float round-off (the moments sum in another
 // order). A state read from the wrong cell, or after the cell's update without undoing it, differs at
@@ -262,6 +263,88 @@ TEST(RowEnds, MixedOpenRowsAndSolidRowsMatchUnderAQuarterTurn) {
   const double worst = open_rows_mismatch(true, sheared);
   EXPECT_LT(worst, 2e-6) << "worst " << worst;
   EXPECT_GT(sheared, 1e-3);
+}
+
+// On the host the open y and z faces' rows are written after their inner row, their state and
+// that of their open x-end cells found there from what the inner cells hold after their collision
+// (RowEndStep::after_row, open_row_after, ends_after, state_after); with face_state_before_step the
+// solver finds every face's state before the step instead (FacePrepass, FaceRowPrepass, and the x
+// faces' before each row: a device's way). The two must give the same flow to float rounding, on
+// both lattices. Three cases between them reach every path: (a) every face far field, u∞ oblique
+// so that each axis has an inflow and an outflow face, a sponge towards the far field, a block on
+// the y− and z+ faces (mixed rows), and the edge rows (y and z faces both: their inner row is the
+// diagonal one), whose x ends are x-face cells; (b) y periodic (the inner rows of its edge rows
+// wrap along y), z− an Inflow face with a sheared profile, z+ Outflow, a uniform force and the
+// momentum-keeping sponge; (c) x periodic, so that the face rows' x ends are y and z face cells
+// whose inner cell is the inner row's end cell, not yet updated. A state read from the wrong row or
+// before undoing the collision differs by the flow's change per step, ~1e-4 here. Worst mismatch
+// measured: 1.2e-7 in all six (one float step of ρ ≈ 1). Faults planted were caught (D3Q19; case
+// a / b, or a / b / c for those planted after case c was added; – where the case cannot see it):
+// the inner row's y wrap left out – / 7.9e-3, its pairs taken as unswapped 1.7e-1 / 1.4e-1, the
+// edge rows not written 3.0e-2 / –, the state read from the face row itself 3.5e-2 / 2.4e-2, the
+// sponge's blend not undone 9.9e-4 / 2.8e-5, F not undone – / 9.6e-5, the profile's index off by
+// one – / 1.7e-3; the face rows' x ends not written 4.1e-2 / 3.5e-2 / 3.2e-2, their state not
+// stored 9.5e-3 / 6.3e-3 / 1.0e-2, taken from the x-face cell itself 4.0e-3 / 3.1e-3 / –, the inner
+// end cell's x wrap left out – / – / 1.1e-2. D3Q27 alike in each.
+template <class L>
+static double face_rows_mismatch(int variant, double& moved) {
+  const int nx = 11, ny = 9, nz = 8;
+  const auto g_index = [&](int i, int j, int k) { return i + nx * (j + ny * k); };
+  auto build = [&](bool before) {
+    SolverConfig c;
+    c.extent = {nx, ny, nz};
+    c.tau = 0.58;
+    c.faces.fill(FaceKind::FarField);
+    c.u_inf = {0.03, -0.02, 0.025};
+    c.sponge_cells = 2;
+    if (variant == 1) {
+      c.faces[2] = c.faces[3] = FaceKind::Periodic;
+      c.faces[4] = FaceKind::Inflow, c.faces[5] = FaceKind::Outflow;
+      c.sponge_keeps_momentum = true;
+    }
+    if (variant == 2) c.faces[0] = c.faces[1] = FaceKind::Periodic;
+    c.face_state_before_step = before;
+    Solver<L> s(c);
+    for (int k = 3; k < nz; ++k)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 4; i < 7; ++i) s.set_solid(i, j, k, 0);  // on the y− face and the z+ face
+    s.commit_geometry();
+    if (variant == 1)
+      s.set_inflow_profile(4, [](int i, int j, int) {
+        return std::array<double, 3>{0.003 * (j - 4), -0.002 * (i - 5), 0.002 * (j - 4)};
+      });
+    s.initialize_uniform(1.0, c.u_inf);
+    if (variant == 1) s.set_uniform_force({2e-5, -1e-5, 3e-5});
+    s.run(40);
+    auto m = s.macroscopic_field();
+    if (!before)  // how far the fluid's flow is from the uniform one it started from
+      for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i)
+            if (!s.is_solid(i, j, k))
+              moved = std::max(moved, double(std::abs(m[std::size_t(g_index(i, j, k))].uz - c.u_inf[2])));
+    return m;
+  };
+  moved = 0;
+  const auto a = build(false), b = build(true);
+  double worst = 0;
+  for (std::size_t n = 0; n < a.size(); ++n)
+    worst = std::max({worst, double(std::abs(a[n].rho - b[n].rho)), double(std::abs(a[n].ux - b[n].ux)),
+                      double(std::abs(a[n].uy - b[n].uy)), double(std::abs(a[n].uz - b[n].uz))});
+  return worst;
+}
+
+TEST(RowEnds, FaceRowsWrittenAfterTheirInnerRowMatchTheStateFoundBeforeTheStep) {
+  for (const int variant : {0, 1, 2}) {
+    double moved19 = 0, moved27 = 0;
+    const double w19 = face_rows_mismatch<D3Q19>(variant, moved19);
+    const double w27 = face_rows_mismatch<D3Q27>(variant, moved27);
+    EXPECT_LT(w19, 2e-6) << "D3Q19, case " << variant;
+    EXPECT_LT(w27, 2e-6) << "D3Q27, case " << variant;
+    // the block has disturbed the stream
+    EXPECT_GT(moved19, 1e-3) << "D3Q19, case " << variant;
+    EXPECT_GT(moved27, 1e-3) << "D3Q27, case " << variant;
+  }
 }
 
 #if defined(GYRO_OFFLOAD)
