@@ -186,6 +186,61 @@ TYPED_TEST(BackendTest, RowBatchesFinishEachRowOnceAfterItsCells) {
 }
 
 namespace {
+// A row-end functor with after_row(j, k), the host's hook right after each row's cells: it counts 1
+// on the row's cell i = 0 (outside the box), 1000 more if a cell of the row's box was not done by
+// then, 100000 more if the row's end (operator() or rows(), which count 100 on cell nx − 1) had run
+// already; begin skips the rows where j + k is a multiple of 3, which still get the hook
+struct AfterRows {
+  int* hits;
+  Extent3 e;
+  static bool begin(int j, int k) { return (j + k) % 3 == 0; }
+  void before_last_block(int, int) const {}
+  static bool batched(int j, int k) { return (j + k) % 4 != 1; }
+  void after_row(int j, int k) const {
+    int missing = 0, ended;
+    for (int i = 1; i < e.nx - 1; ++i) {
+      int h;
+#pragma omp atomic read
+      h = hits[e.linear(i, j, k)];
+      missing += (h % 1000 == 1 || begin(j, k)) ? 0 : 1;
+    }
+#pragma omp atomic read
+    ended = hits[e.linear(e.nx - 1, j, k)];
+#pragma omp atomic
+    hits[e.linear(0, j, k)] += 1 + (missing > 0 ? 1000 : 0) + (ended > 0 ? 100000 : 0);
+  }
+  void end(int j, int k) const {
+#pragma omp atomic
+    hits[e.linear(e.nx - 1, j, k)] += 100;
+  }
+  void operator()(int j, int k) const { end(j, k); }
+  void rows(int j, int k, int n) const {
+    for (int r = 0; r < n; ++r) end(j + r, k);
+  }
+};
+}  // namespace
+
+// The host's hook after each row (detail::HasAfterRow): once on every row, skipped by begin or not,
+// after all the row's cells and before the row's end (per row or in a batch); a device never calls
+// it. 11 rows a plane, as above. Faults planted in the backend were caught: the hook before the
+// row's cells (1001 on a row), after the row's end (100001).
+TYPED_TEST(BackendTest, AfterRowHookRunsOnceOnEveryRowAfterItsCellsAndBeforeItsEnd) {
+  const Extent3 e{20, 11, 3};
+  Buffer<int, TypeParam> hits(e.cells());
+  std::vector<int> zero(std::size_t(e.cells()), 0), host(std::size_t(e.cells()));
+  hits.copy_from_host(zero.data(), e.cells());
+  const Box3 box{{1, 0, 0}, {19, 11, 3}};
+  for_each_cell_with_row_ends(TypeParam{}, box, MarkCells{hits.data(), e}, AfterRows{hits.data(), e});
+  hits.copy_to_host(host.data(), e.cells());
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 11; ++j) {
+      EXPECT_EQ(host[std::size_t(e.linear(0, j, k))], TypeParam::on_device ? 0 : 1)
+          << "the hook once, after the row's cells, before its end: " << j << " " << k;
+      EXPECT_EQ(host[std::size_t(e.linear(19, j, k))], 100) << "the row's end once: " << j << " " << k;
+    }
+}
+
+namespace {
 // counts per cell of a row: calls of the plain operator, lanes switched on, lanes switched off
 struct Lanes {
   int* plain;
