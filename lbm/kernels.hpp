@@ -367,9 +367,9 @@ struct RowEndStep {
   /// the x− face's open cells read (x_face_state); the x+ face's comes in before_last_block.
   /// A row of an open y or z face instead has its cells (all open or solid between the x ends,
   /// commit_geometry makes them so) written here by open_row (on the host with rows_after, by the
-  /// hook after its inner row); true then, and the row's bulk loop is skipped. So is a row solid between its
-  /// x ends (the ground's layers): the bulk would store back every population it loads there. Returns whether
-  /// the row's bulk loop is skipped.
+  /// hook after its inner row); true then, and the row's bulk loop is skipped. So is a row solid
+  /// between its x ends (the ground's layers): the bulk would store back every population it loads
+  /// there. Returns whether the row's bulk loop is skipped.
   bool begin(int j, int k) const {
     const Index row = j + Index(bulk.g.ny) * k;
     const unsigned types = row_types[row];
@@ -657,9 +657,11 @@ struct RowEndStep {
   }
 
   /// open_row of face row (j, k), its state found from inner row (ji, ki) after that row's bulk loop
-  /// (state_after), cell by cell in one loop: the state never goes to memory. With FaceRowPrepass
-  /// before the step, the face rows' state was a pass of its own over their inner rows, 3.5 % of
-  /// the frame's bulk pass at 128³ on the Zen 5 host (docs/BENCHMARKS.md).
+  /// (state_after), cell by cell in one loop: the state never goes to memory. A loop of its own, not
+  /// open_row's with the state's source a template choice: with the state chosen in the loop (an
+  /// `if constexpr` or a lambda returning it), GCC 12 vectorized neither variant (2026-12-24). With
+  /// FaceRowPrepass before the step, the face rows' state was a pass of its own over their inner rows, 3.5 %
+  /// of the frame's bulk pass at 128³ on the Zen 5 host (docs/BENCHMARKS.md).
   template <bool Mixed, bool Profile>
   void open_row_after(int face, int j, int k, int ji, int ki) const {
     const Grid& g = bulk.g;

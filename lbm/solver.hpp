@@ -214,8 +214,6 @@ class Solver {
   void compute_link_fractions(const std::vector<Index>& near);
   // moves the ground's links that fill whole rows [1, nx − 1) out of the sorted table, as rows
   std::vector<GroundLinkRow> take_ground_rows(std::vector<WallLink>& table) const;
-  /// Bit f (x− 0, x+ 1) set where the x face's state is found by the row-end kernel: an open face
-  /// that reads the inner cell (not Equilibrium), with an inner cell one in (nx ≥ 3).
   /// Whether the host writes the open y and z faces' rows after their inner rows (RowEndStep::
   /// rows_after), finding their state there, not in FaceRowPrepass: with 3 cells or more on every
   /// axis, where every face row's inner row is an interior row.
@@ -229,6 +227,8 @@ class Solver {
            (cfg_.faces[4] != FaceKind::Periodic && k == 0) ||
            (cfg_.faces[5] != FaceKind::Periodic && k == grid_.nz - 1);
   }
+  /// Bit f (x− 0, x+ 1) set where the x face's state is found by the row-end kernel: an open face
+  /// that reads the inner cell (not Equilibrium), with an inner cell one in (nx ≥ 3).
   int x_face_state_by_rows() const {
     int bits = 0;
     for (int f = 0; f < 2; ++f)

@@ -380,6 +380,8 @@ void Solver<L, B>::commit_geometry() {
     Index plane = 0;
     return faces.face_of(g, x[0], x[1], x[2], plane);
   };
+  const int x_rows = x_face_state_by_rows();
+  const bool rows_after = face_rows_after();
   Index offset = 0;
   for (int f = 0; f < 6; ++f) {
     face_offset_[f] = offset;
@@ -400,14 +402,12 @@ void Solver<L, B>::commit_geometry() {
         // cells of the y and z faces are the x faces')
         if (reads_face(x) != f) continue;
         // the x faces off their edges: the row-end kernel finds it (RowEndStep::begin)
-        if (((x_face_state_by_rows() >> f) & 1) && x[1] >= 1 && x[1] <= n[1] - 2 && x[2] >= 1 &&
-            x[2] <= n[2] - 2)
-          continue;
+        if (((x_rows >> f) & 1) && x[1] >= 1 && x[1] <= n[1] - 2 && x[2] >= 1 && x[2] <= n[2] - 2) continue;
         // the y and z faces between the x ends: FaceRowPrepass, a row at a time
         if (a > 0 && x[0] >= 1 && x[0] <= n[0] - 2) continue;
         // the x ends of the y and z faces' rows, where those are written after their inner rows
         // (RowEndStep::ends_after)
-        if (face_rows_after() && (x[0] == 0 || x[0] == n[0] - 1) && on_face_row(x[1], x[2])) continue;
+        if (rows_after && (x[0] == 0 || x[0] == n[0] - 1) && on_face_row(x[1], x[2])) continue;
         entries.push_back((p << 3) | f);
       }
     // the rows of a y or z face, but those solid throughout

@@ -131,6 +131,18 @@ TYPED_TEST(BackendTest, RowEndsPassDoesEachRowOnceAndSkipsTheRowsBeginDid) {
 }
 
 namespace {
+// How many cells of row (j, k)'s box [1, nx − 1) MarkCells has not done exactly once by now.
+int cells_not_done(const int* hits, Extent3 e, int j, int k) {
+  int missing = 0;
+  for (int i = 1; i < e.nx - 1; ++i) {
+    int h;
+#pragma omp atomic read
+    h = hits[e.linear(i, j, k)];
+    missing += h % 1000 == 1 ? 0 : 1;
+  }
+  return missing;
+}
+
 // A row-end functor with rows(j, k, n), which the host calls in place of the per-row operator: each
 // row's end counts 100 on its cell i = 0 (outside the box) by either path, 10000 more if a cell of
 // the row's box was not done by then; rows() also counts 1 on cell nx − 1, and 1000 there if it was
@@ -142,13 +154,7 @@ struct BatchRows {
   void before_last_block(int, int) const {}
   static bool batched(int j, int k) { return (j + k) % 4 != 1; }  // the others row by row
   void end_of(int j, int k) const {
-    int missing = 0;
-    for (int i = 1; i < e.nx - 1; ++i) {
-      int h;
-#pragma omp atomic read
-      h = hits[e.linear(i, j, k)];
-      missing += h % 1000 == 1 ? 0 : 1;
-    }
+    const int missing = cells_not_done(hits, e, j, k);
 #pragma omp atomic
     hits[e.linear(0, j, k)] += 100 + (missing > 0 ? 10000 : 0);
   }
@@ -197,13 +203,8 @@ struct AfterRows {
   void before_last_block(int, int) const {}
   static bool batched(int j, int k) { return (j + k) % 4 != 1; }
   void after_row(int j, int k) const {
-    int missing = 0, ended;
-    for (int i = 1; i < e.nx - 1; ++i) {
-      int h;
-#pragma omp atomic read
-      h = hits[e.linear(i, j, k)];
-      missing += (h % 1000 == 1 || begin(j, k)) ? 0 : 1;
-    }
+    const int missing = begin(j, k) ? 0 : cells_not_done(hits, e, j, k);
+    int ended;
 #pragma omp atomic read
     ended = hits[e.linear(e.nx - 1, j, k)];
 #pragma omp atomic
