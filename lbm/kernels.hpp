@@ -705,8 +705,9 @@ struct RowEndStep {
   /// Whether row (j, k) has its x ends done by rows(): a plain fluid end cell (one the vector of
   /// rows() stores), or, off the open y and z faces, open end cells (the far field's x faces, whose
   /// open cells rows() writes as one vector too). The rest, the rows of an open y or z face, are
-  /// finished right after their cells (their open end cells belong to the face first in face_of's
-  /// order, the y or z face, and their state to FacePrepass).
+  /// finished with their cells: with rows_after by ends_after, else by operator() with FacePrepass's
+  /// state. Their open end cells take the first open face in face_of's order (an x face where x is
+  /// open), and their state from the cell one in along every open axis, which lies in another row.
   bool batched(int j, int k) const {
     const Grid& g = bulk.g;
     if (g.nx < 2) return false;
@@ -718,7 +719,7 @@ struct RowEndStep {
 
   /// The host's operator() for rows j … j + n − 1 of plane k (core::for_each_cell_with_row_ends):
   /// each x end as one vector across the rows, then its open cells as another (open_x_end; rows of
-  /// an open y or z face, whose open end cells are that face's, never come here). A scalar fluid end
+  /// an open y or z face never come here, see batched). A scalar fluid end
   /// cell cost about 15 vector cells' time (two a row were a quarter of the periodic step at 128³;
   /// docs/BENCHMARKS.md). In the vector every end cell is loaded and collided, and those that are
   /// not plain fluid (open, solid, forced) store back what they loaded, as in the bulk; the open ones
