@@ -59,6 +59,15 @@ struct OpenFaces {
     }
     return -1;
   }
+
+  /// The open y or z face that row (j, k) (along x) lies on, first in face_of's order, or −1.
+  int row_face(const Grid& g, int j, int k) const {
+    if (j == 0 && kind[2] != 0) return 2;
+    if (j == g.ny - 1 && kind[3] != 0) return 3;
+    if (k == 0 && kind[4] != 0) return 4;
+    if (k == g.nz - 1 && kind[5] != 0) return 5;
+    return -1;
+  }
 };
 
 using core::select_bits;
@@ -388,14 +397,7 @@ struct RowEndStep {
   }
 
   /// The open y or z face the row (j, k) lies on, first in face_of's order, or −1.
-  int row_face(int j, int k) const {
-    const Grid& g = bulk.g;
-    if (j == 0 && open.kind[2] != 0) return 2;
-    if (j == g.ny - 1 && open.kind[3] != 0) return 3;
-    if (k == 0 && open.kind[4] != 0) return 4;
-    if (k == g.nz - 1 && open.kind[5] != 0) return 5;
-    return -1;
-  }
+  int row_face(int j, int k) const { return open.row_face(bulk.g, j, k); }
 
   /// The open cells of a y or z face row between its x ends, as SpecialStep writes them
   /// (open_cell_state, equilibrium, write_cell), with the face's kind and the row's offsets resolved

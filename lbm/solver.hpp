@@ -220,13 +220,6 @@ class Solver {
   bool face_rows_after() const {
     return !B::on_device && !cfg_.face_state_before_step && grid_.nx >= 3 && grid_.ny >= 3 && grid_.nz >= 3;
   }
-  /// Whether row (j, k) lies on an open y or z face (RowEndStep::row_face).
-  bool on_face_row(int j, int k) const {
-    return (cfg_.faces[2] != FaceKind::Periodic && j == 0) ||
-           (cfg_.faces[3] != FaceKind::Periodic && j == grid_.ny - 1) ||
-           (cfg_.faces[4] != FaceKind::Periodic && k == 0) ||
-           (cfg_.faces[5] != FaceKind::Periodic && k == grid_.nz - 1);
-  }
   /// Bit f (x− 0, x+ 1) set where the x face's state is found by the row-end kernel: an open face
   /// that reads the inner cell (not Equilibrium), with an inner cell one in (nx ≥ 3).
   int x_face_state_by_rows() const {

@@ -407,7 +407,7 @@ void Solver<L, B>::commit_geometry() {
         if (a > 0 && x[0] >= 1 && x[0] <= n[0] - 2) continue;
         // the x ends of the y and z faces' rows, where those are written after their inner rows
         // (RowEndStep::ends_after)
-        if (rows_after && (x[0] == 0 || x[0] == n[0] - 1) && on_face_row(x[1], x[2])) continue;
+        if (rows_after && (x[0] == 0 || x[0] == n[0] - 1) && faces.row_face(g, x[1], x[2]) >= 0) continue;
         entries.push_back((p << 3) | f);
       }
     // the rows of a y or z face, but those solid throughout
