@@ -353,6 +353,15 @@ inline void open_cell_state(const OpenFaces& open, const Grid& g, int i, int j, 
   }
 }
 
+/// RowEndStep::row_types, a byte per row (j + ny k): bit t (kRowTypeBits) where a cell between the
+/// row's x ends has type t; kRowStoresAll where an open cell between them has to store all its
+/// populations, row_end_stores_all(e) where its x end e (x− 0, x+ 1) does. Those are the open cells
+/// that a wall link reads (put_open): near-solid ones (its own populations) and those behind a
+/// near-solid open cell's link (its interpolation reads f*_d there). Set by commit_geometry.
+inline constexpr unsigned kRowTypeBits = 0x0f;
+inline constexpr unsigned kRowStoresAll = 1u << 4;
+constexpr unsigned row_end_stores_all(int e) { return 1u << (5 + e); }
+
 /// The two x ends of each row (its first and last cell, whose x neighbours wrap), run right after
 /// the row's bulk loop while the row is in cache (core::for_each_cell_with_row_ends): plain fluid as
 /// the bulk does it, with the x wrap resolved per row; open cells write their face's equilibrium.
@@ -361,7 +370,7 @@ template <class L, bool Les, bool Odd, bool Force, bool Sponged = false, bool Ke
 struct RowEndStep {
   BulkStep<L, Les, Odd, Force, Sponged, Keep> bulk;  // the full variant: the row's end cells, its sponge
   OpenFaces open;
-  const std::uint8_t* row_types;  // per row (j + ny k): bit t set if a cell between its x ends has type t
+  const std::uint8_t* row_types;  // per row (j + ny k): kRowTypeBits, kRowStoresAll, row_end_stores_all
   int x_state = 0;  // bit f (x− 0, x+ 1): the face state of x face f is found here, not by FacePrepass
   // the host's way: the x faces' state found after the rows' bulk loops (x_state_after), not in
   // begin and before_last_block. The solver sets it on the host backend only
@@ -381,7 +390,7 @@ struct RowEndStep {
   /// there. Returns whether the row's bulk loop is skipped.
   bool begin(int j, int k) const {
     const Index row = j + Index(bulk.g.ny) * k;
-    const unsigned types = row_types[row];
+    const unsigned types = row_types[row] & kRowTypeBits;
     const int face = row_face(j, k);
     if (face >= 0) {
       if (rows_after) return true;  // written after its inner row (after_row)
@@ -454,13 +463,30 @@ struct RowEndStep {
             open.u_inf[2]};
   }
 
+  /// Whether an open cell of face `Face` (−1: any) sends population c = (cx, cy, cz) to a cell that
+  /// reads it next step: the interior, where c points inwards (c's component along the face's axis
+  /// +1 on a low face, −1 on a high one). The others are dead where their cell is not near-solid and
+  /// the opposite face is open (the callers check both): the rest population and those
+  /// in the face's plane land on cells of the same face, open or solid, which read nothing; the
+  /// outward ones wrap to the opposite face's cells, open or solid too. Every readout of an open
+  /// cell reads the cell one in instead (readout_cell), and an open cell that a wall link reads
+  /// stores all of them (kRowStoresAll), so nothing reads a dead slot.
+  static constexpr bool live(int face, int cx, int cy, int cz) {
+    if (face < 0) return true;
+    const int c = face / 2 == 0 ? cx : (face / 2 == 1 ? cy : cz);
+    return c == ((face & 1) ? -1 : 1);
+  }
+
   /// Open cell n, its neighbours nb, its face state s (4 floats) and, with Profile, its profile
   /// pr[3m …] (the loop's index m, not a pointer of its own): its face's equilibrium written as
   /// write_cell writes it where `keep` is all ones; elsewhere its slots keep what they hold (the
   /// stores stay unconditional: GCC 12 does not vectorize conditional ones, see BulkStep::update).
   /// Profile is a template argument and not a test on pr: GCC 12 leaves the loop-invariant test in
-  /// the loop, and the loads under it keep the loop from vectorizing.
-  template <bool Profile>
+  /// the loop, and the loads under it keep the loop from vectorizing. With Face ≥ 0 (the open cells
+  /// of that face, none near-solid, the opposite face open) only the 5 (D3Q19) or 9 (D3Q27) live
+  /// populations are stored (live): the frame's step at 128³ took 0.94–0.98 of the time of the one
+  /// storing all 19, on the same solver in three processes (docs/BENCHMARKS.md, 2026-12-24).
+  template <bool Profile, int Face = -1>
   GYRO_INLINE void put_open(Index n, const Neighbours<L>& nb, FaceState s, const float* pr, int m,
                             const OpenTerms& t, unsigned keep) const {
     const Index N = bulk.g.slot;
@@ -473,13 +499,15 @@ struct RowEndStep {
     uz = t.take_u * (s.uz + t.fz) + (1.0f - t.take_u) * uz;
     float fs[L::Q];
     equilibrium<L>(rho - 1.0f, ux, uy, uz, fs);
-    f[n] = select_bits(keep, fs[0], f[n]);
+    if constexpr (Face < 0) f[n] = select_bits(keep, fs[0], f[n]);
     GYRO_UNROLL
     for (int q = 1; q < L::Q; q += 2) {
+      // f_q goes to n + c_q, read there; f_{q+1} (along −c_q) stays at n, read by n − c_q. The tests
+      // on live fold away: the loop is unrolled
       float& to_nb = f[nb_slot<Odd>(q) * N + nb.of(n, q)];
       float& to_own = f[own_slot<Odd>(q) * N + n];
-      to_nb = select_bits(keep, fs[q], to_nb);
-      to_own = select_bits(keep, fs[q + 1], to_own);
+      if (live(Face, L::cx(q), L::cy(q), L::cz(q))) to_nb = select_bits(keep, fs[q], to_nb);
+      if (live(Face, -L::cx(q), -L::cy(q), -L::cz(q))) to_own = select_bits(keep, fs[q + 1], to_own);
     }
   }
 
@@ -615,15 +643,14 @@ struct RowEndStep {
       for (int b = 0; b < nk; ++b) {
         if (a == 0 && b == 0) continue;  // the row itself
         const int jf = js[a], kf = ks[b];
-        const unsigned types = row_types[jf + Index(g.ny) * kf];
+        const unsigned bits = row_types[jf + Index(g.ny) * kf], types = bits & kRowTypeBits;
         if (types == 1u << kSolid) continue;
         const int face = row_face(jf, kf);
+        const bool near = bits & kRowStoresAll;
         if (types == 1u << kOpen) {
-          open.profile ? open_row_after<false, true>(face, jf, kf, j, k)
-                       : open_row_after<false, false>(face, jf, kf, j, k);
+          open_row_after<false>(face, jf, kf, j, k, near);
         } else {
-          open.profile ? open_row_after<true, true>(face, jf, kf, j, k)
-                       : open_row_after<true, false>(face, jf, kf, j, k);
+          open_row_after<true>(face, jf, kf, j, k, near);
         }
         ends_after(jf, kf, j, k);
       }
@@ -664,7 +691,25 @@ struct RowEndStep {
   /// `if constexpr` or a lambda returning it), GCC 12 vectorized neither variant (2026-12-24). With
   /// FaceRowPrepass before the step, the face rows' state was a pass of its own over their inner rows, 3.5 %
   /// of the frame's bulk pass at 128³ on the Zen 5 host (docs/BENCHMARKS.md).
-  template <bool Mixed, bool Profile>
+  /// With near (an open cell of the row read by a wall link, kRowStoresAll), a profile or the
+  /// opposite face not open, its cells store every population; else only the live ones (put_open's
+  /// Face).
+  template <bool Mixed>
+  void open_row_after(int face, int j, int k, int ji, int ki, bool near) const {
+    if (open.profile) return open_row_after<Mixed, true, -1>(face, j, k, ji, ki);
+    if (near || open.kind[face ^ 1] == 0) return open_row_after<Mixed, false, -1>(face, j, k, ji, ki);
+    switch (face) {
+      case 2:
+        return open_row_after<Mixed, false, 2>(face, j, k, ji, ki);
+      case 3:
+        return open_row_after<Mixed, false, 3>(face, j, k, ji, ki);
+      case 4:
+        return open_row_after<Mixed, false, 4>(face, j, k, ji, ki);
+      default:
+        return open_row_after<Mixed, false, 5>(face, j, k, ji, ki);
+    }
+  }
+  template <bool Mixed, bool Profile, int Face>
   void open_row_after(int face, int j, int k, int ji, int ki) const {
     const Grid& g = bulk.g;
     const Neighbours<L> nb = row_neighbours<L>(g, j, k, g.ox, -g.ox);
@@ -687,8 +732,8 @@ struct RowEndStep {
     for (int i = 1; i < g.nx - 1; ++i) {
       float fs[L::Q];
       load_cell<L, Odd>(f, N, inner + i, inner_nb, fs);
-      put_open<Profile>(base + i, nb, state_after(fs, flags[inner + i], Sponged ? rates[i] : 0.0f, u), pr, i,
-                        t, 0u - unsigned(!Mixed || flag_type(flags[base + i]) == kOpen));
+      put_open<Profile, Face>(base + i, nb, state_after(fs, flags[inner + i], Sponged ? rates[i] : 0.0f, u),
+                              pr, i, t, 0u - unsigned(!Mixed || flag_type(flags[base + i]) == kOpen));
     }
   }
 
@@ -732,11 +777,13 @@ struct RowEndStep {
     const Index wrap = Index(g.nx - 1) * g.ox;
     // an end where no cell of the rows would be stored (a far-field face's open cells) is not run
     bool fluid[2] = {false, false}, opened[2] = {false, false}, all_open[2] = {true, true};
+    bool near[2] = {false, false};  // an open end cell a wall link reads: all its populations stored
     for (int r = 0; r < n; ++r)
       for (int e = 0; e < 2; ++e) {
         const Flag fl = bulk.flags[g.linear(e ? g.nx - 1 : 0, j + r, k)];
         const bool is_open = flag_type(fl) == kOpen;
         fluid[e] |= plain_end(fl), opened[e] |= is_open, all_open[e] &= is_open;
+        near[e] |= (row_types[j + r + Index(g.ny) * k] & row_end_stores_all(e)) != 0;
       }
     if (fluid[0]) {
 #pragma omp simd
@@ -747,8 +794,8 @@ struct RowEndStep {
       for (int r = 0; r < n; ++r) bulk.update(g.nx - 1, j + r, k, -wrap, -g.ox, kEdge);
     }
     if (x_after) x_state_after(0, j, k, n), x_state_after(1, j, k, n);
-    if (opened[0]) open_x_end(0, j, k, n, g.ox, wrap, all_open[0]);
-    if (opened[1]) open_x_end(1, j, k, n, -wrap, -g.ox, all_open[1]);
+    if (opened[0]) open_x_end(0, j, k, n, g.ox, wrap, all_open[0], near[0]);
+    if (opened[1]) open_x_end(1, j, k, n, -wrap, -g.ox, all_open[1], near[1]);
   }
 
   /// The open cells of x face `face` (x− 0, x+ 1) on rows j … j + n − 1 of plane k, none of them on
@@ -760,19 +807,29 @@ struct RowEndStep {
   /// (docs/BENCHMARKS.md, 2026-12-20). On the AMD hosts since (-march=znver1) GCC 12 leaves this loop
   /// scalar, its stores being a row apart (-fopt-info-vec, 2026-12-21), as it does the fluid x ends
   /// of rows(); on the Zen 5 host of 2026-12-23 (AVX-512) it vectorizes them all.
-  void open_x_end(int face, int j, int k, int n, Index xp, Index xm, bool all_open) const {
+  /// With near (an open cell read by a wall link, row_end_stores_all), a profile, the opposite face
+  /// not open, nx < 3 (the readouts' inner cell would lie on the face) or the device's way (not
+  /// x_after: face_state_before_step, the tests' reference), every population is stored; else only
+  /// the live ones (put_open's Face).
+  void open_x_end(int face, int j, int k, int n, Index xp, Index xm, bool all_open, bool near) const {
     if (open.profile) {
-      all_open ? open_x_end<true, true>(face, j, k, n, xp, xm)
-               : open_x_end<true, false>(face, j, k, n, xp, xm);
+      all_open ? open_x_end<true, true, -1>(face, j, k, n, xp, xm)
+               : open_x_end<true, false, -1>(face, j, k, n, xp, xm);
+    } else if (near || open.kind[face ^ 1] == 0 || bulk.g.nx < 3 || !x_after) {
+      all_open ? open_x_end<false, true, -1>(face, j, k, n, xp, xm)
+               : open_x_end<false, false, -1>(face, j, k, n, xp, xm);
+    } else if (face == 0) {
+      all_open ? open_x_end<false, true, 0>(face, j, k, n, xp, xm)
+               : open_x_end<false, false, 0>(face, j, k, n, xp, xm);
     } else {
-      all_open ? open_x_end<false, true>(face, j, k, n, xp, xm)
-               : open_x_end<false, false>(face, j, k, n, xp, xm);
+      all_open ? open_x_end<false, true, 1>(face, j, k, n, xp, xm)
+               : open_x_end<false, false, 1>(face, j, k, n, xp, xm);
     }
   }
   /// AllOpen: every end cell of the rows is open (the far field's rows off the ground), so every
   /// lane stores and none loads what its slots held first: the frame's step at 128³ took 0.96–0.99 of
   /// the masked one's in one process on the same solver, six measures (docs/BENCHMARKS.md, 2026-12-24).
-  template <bool Profile, bool AllOpen>
+  template <bool Profile, bool AllOpen, int Face>
   void open_x_end(int face, int j, int k, int n, Index xp, Index xm) const {
     const Grid& g = bulk.g;
     const int i = face ? g.nx - 1 : 0;
@@ -784,8 +841,8 @@ struct RowEndStep {
 #pragma omp simd
     for (int r = 0; r < n; ++r) {
       const Index c = g.linear(i, j + r, k);
-      put_open<Profile>(c, row_neighbours<L>(g, j + r, k, xp, xm), FaceState::at(st + 4 * r), pr, r, t,
-                        AllOpen ? ~0u : 0u - unsigned(flag_type(bulk.flags[c]) == kOpen));
+      put_open<Profile, Face>(c, row_neighbours<L>(g, j + r, k, xp, xm), FaceState::at(st + 4 * r), pr, r, t,
+                              AllOpen ? ~0u : 0u - unsigned(flag_type(bulk.flags[c]) == kOpen));
     }
   }
 

@@ -15,7 +15,23 @@ struct FlagUpdate {
   void operator()(Index m) const { flags[cells[m]] = values[m]; }
 };
 
-/// ρ, u at cells[m] (or at cell m when cells is null) into out[4m..4m+3].
+/// The cell whose populations every readout takes for cell n: n itself, but for an open face cell
+/// the cell one in along every open axis it lies on (FacePrepass's inner cell), or −1 where that one
+/// is solid (the cell then reads as the far field, ρ∞ and u∞). An open cell holds no state of its
+/// own: it reads nothing and sends its face's equilibrium, and only the populations that the
+/// interior reads are written (RowEndStep::put_open), so its own slots are partly stale. It reads as
+/// the zero-gradient extension of the flow one cell in, whatever its face's kind; the state it sent
+/// last (ρ from the flow or ρ∞, u∞ or u from the flow) is OpenFaces::state's, set during the step.
+inline Index readout_cell(const OpenFaces& open, const Grid& g, const Flag* flags, Index n) {
+  if (flag_type(flags[n]) != kOpen) return n;
+  int i, j, k;
+  g.coords(n, i, j, k);
+  const Index c = g.linear(inward(open, i, g.nx, 0), inward(open, j, g.ny, 1), inward(open, k, g.nz, 2));
+  return flag_type(flags[c]) == kSolid ? -1 : c;
+}
+
+/// ρ, u at cells[m] (or at cell m when cells is null) into out[4m..4m+3]: ρ = 1, u = 0 at a solid
+/// cell, an open cell's from its readout_cell.
 template <class L, bool Odd>
 struct MacroKernel {
   const float* f;
@@ -23,11 +39,16 @@ struct MacroKernel {
   const Index* cells;
   float* out;
   Grid g;
+  OpenFaces open;
   float force[3];
 
   void operator()(Index m) const {
-    const Index n = cells ? cells[m] : m;
+    const Index n = readout_cell(open, g, flags, cells ? cells[m] : m);
     float* o = out + 4 * m;
+    if (n < 0) {
+      o[0] = open.rho_inf, o[1] = open.u_inf[0], o[2] = open.u_inf[1], o[3] = open.u_inf[2];
+      return;
+    }
     if (flag_type(flags[n]) == kSolid) {
       o[0] = 1.0f, o[1] = 0.0f, o[2] = 0.0f, o[3] = 0.0f;
       return;
@@ -52,29 +73,37 @@ inline double cell_drho(const float* f, const Grid& g, Index n) {
   return drho;
 }
 
-/// |ρ − 1| at cell n, +inf for NaN or inf anywhere in its populations; 0 for solid cells.
+/// |ρ − 1| at cell n, +inf for NaN or inf anywhere in its populations; 0 for solid cells; an open
+/// cell's from its readout_cell (0 where that is solid).
 template <class L, bool Odd>
 struct HealthKernel {
   const float* f;
   const Flag* flags;
   Grid g;
+  OpenFaces open;
 
-  double operator()(Index n) const {
-    if (flag_type(flags[n]) == kSolid) return 0.0;
+  double operator()(Index m) const {
+    const Index n = readout_cell(open, g, flags, m);
+    if (n < 0 || flag_type(flags[n]) == kSolid) return 0.0;
     const double drho = cell_drho<L, Odd>(f, g, n);
     if (!(drho == drho) || std::fabs(drho) > 1e30) return 1e300;
     return std::fabs(drho);
   }
 };
 
-/// ρ of cell n (0 for solid cells): Σ f = Σ fs + Σ w = δρ + 1.
+/// ρ of cell n (0 for solid cells): Σ f = Σ fs + Σ w = δρ + 1; an open cell's from its readout_cell
+/// (ρ∞ where that is solid), as MacroKernel's, so that the mass budgets of the ground's and the
+/// bodies' moves, which weigh the cells they refill and cover with MacroKernel, close.
 template <class L, bool Odd>
 struct MassKernel {
   const float* f;
   const Flag* flags;
   Grid g;
+  OpenFaces open;
 
-  double operator()(Index n) const {
+  double operator()(Index m) const {
+    const Index n = readout_cell(open, g, flags, m);
+    if (n < 0) return double(open.rho_inf);
     if (flag_type(flags[n]) == kSolid) return 0.0;
     return 1.0 + cell_drho<L, Odd>(f, g, n);
   }

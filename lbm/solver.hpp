@@ -38,7 +38,9 @@ struct SolverConfig {
   // the open faces' state (what Inflow and Outflow cells read of the cell one in) found before the
   // step on every face (FacePrepass, and the row-end kernel before each row), as a device finds it,
   // instead of after the inner cells' rows (the host's way, RowEndStep's x_after and rows_after):
-  // the reference the tests compare the host's way with; the same flow to float rounding
+  // the reference the tests compare the host's way with; the same flow to float rounding. Its
+  // open cells store all their populations, as a device's do, not only those the interior reads
+  // (RowEndStep::put_open)
   bool face_state_before_step = false;
   int watchdog_every = 100;  // steps between health checks (0 = never)
   double watchdog_rho_min = 0.7, watchdog_rho_max = 1.3;

@@ -360,6 +360,24 @@ void Solver<L, B>::commit_geometry() {
     for (int j = 0; j < g.ny; ++j)
       for (int i = 1; i < g.nx - 1; ++i)
         types[std::size_t(j + g.ny * k)] |= 1u << flag_type(flags_host_[std::size_t(g.linear(i, j, k))]);
+  // and the open cells a wall link reads, which store all their populations (kRowStoresAll): a
+  // near-solid open cell, and the open cell behind each of its links (n − c_d)
+  const auto stores_all = [&](Index c) {
+    if (flag_type(flags_host_[std::size_t(c)]) != kOpen) return;
+    int i, j, k;
+    g.coords(c, i, j, k);
+    types[std::size_t(j + g.ny * k)] |=
+        i == 0 ? row_end_stores_all(0) : (i == g.nx - 1 ? row_end_stores_all(1) : kRowStoresAll);
+  };
+  for (Index c : near) {
+    if (flag_type(flags_host_[std::size_t(c)]) != kOpen) continue;
+    stores_all(c);
+    int i, j, k;
+    g.coords(c, i, j, k);
+    for (int q = 1; q < L::Q; ++q)
+      if (flag_type(flags_host_[std::size_t(g.neighbour(i, j, k, L::cx(q), L::cy(q), L::cz(q)))]) == kSolid)
+        stores_all(g.neighbour(i, j, k, -L::cx(q), -L::cy(q), -L::cz(q)));
+  }
   row_types_ = core::Buffer<std::uint8_t, B>(Index(types.size()));
   row_types_.copy_from_host(types.data(), Index(types.size()));
   special_count_ = Index(special.size());
@@ -415,7 +433,7 @@ void Solver<L, B>::commit_geometry() {
       for (int r = 0; r < n[a == 1 ? 2 : 1]; ++r) {
         const int j = a == 1 ? ((f & 1) ? g.ny - 1 : 0) : r, k = a == 2 ? ((f & 1) ? g.nz - 1 : 0) : r;
         const int x[3] = {1, j, k};  // its cells between the x ends are on the same faces as this one
-        if (types[std::size_t(j + g.ny * k)] != 1u << kSolid && reads_face(x) == f)
+        if ((types[std::size_t(j + g.ny * k)] & kRowTypeBits) != 1u << kSolid && reads_face(x) == f)
           rows.push_back((Index(r) << 3) | f);
       }
     offset += plane;
@@ -822,9 +840,13 @@ template <class L, class B>
 void Solver<L, B>::macroscopic_into(const Index* cells, Index count, float* out) const {
   refresh_links();
   with_parity((steps_ % 2) == 1, [&]<bool Odd>() {
-    MacroKernel<L, Odd> k{f_.data(), flags_.data(),
-                          cells,     out,
-                          grid_,     {uniform_force_[0], uniform_force_[1], uniform_force_[2]}};
+    MacroKernel<L, Odd> k{f_.data(),
+                          flags_.data(),
+                          cells,
+                          out,
+                          grid_,
+                          open_faces(),
+                          {uniform_force_[0], uniform_force_[1], uniform_force_[2]}};
     core::for_each_index(B{}, count, k);
   });
 }
@@ -983,7 +1005,8 @@ template <class L, class B>
 double Solver<L, B>::total_mass() const {
   refresh_links();
   return with_parity((steps_ % 2) == 1, [&]<bool Odd>() {
-    return core::reduce_sum(B{}, grid_.n_cells, MassKernel<L, Odd>{f_.data(), flags_.data(), grid_});
+    return core::reduce_sum(B{}, grid_.n_cells,
+                            MassKernel<L, Odd>{f_.data(), flags_.data(), grid_, open_faces()});
   });
 }
 
@@ -991,7 +1014,8 @@ template <class L, class B>
 void Solver<L, B>::check_health() const {
   refresh_links();
   const double worst = with_parity((steps_ % 2) == 1, [&]<bool Odd>() {
-    return core::reduce_max(B{}, grid_.n_cells, HealthKernel<L, Odd>{f_.data(), flags_.data(), grid_});
+    return core::reduce_max(B{}, grid_.n_cells,
+                            HealthKernel<L, Odd>{f_.data(), flags_.data(), grid_, open_faces()});
   });
   const double band = std::min(1.0 - cfg_.watchdog_rho_min, cfg_.watchdog_rho_max - 1.0);
   if (worst <= band) return;

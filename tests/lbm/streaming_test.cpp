@@ -347,6 +347,68 @@ TEST(RowEnds, FaceRowsWrittenAfterTheirInnerRowMatchTheStateFoundBeforeTheStep) 
   }
 }
 
+// On the host the open cells store only the populations the interior reads (RowEndStep::put_open),
+// but all of them where a wall link reads them (kRowStoresAll): a near-solid open cell (its own
+// populations) and an open cell behind one's link (the interpolated bounce-back reads f*_d of the
+// cell behind, links.hpp). The momentum exchange counts those links, so the ground's and a body's
+// loads must be what they are when every open cell stores all (face_state_before_step, where the
+// row-end kernel writes all 19 or 27, a device's way), to float rounding. A far-field frame over a
+// sliding ground at a fractional height (q ≠ ½, so the cell behind is read), u∞ oblique, a block
+// standing on the ground against the y− face. Returns the worst difference relative to the largest
+// footprint value; `footprint` that value. Measured 5.2e-7 (D3Q19) and 6.2e-6 (D3Q27): the two ways'
+// face states differ by float rounding (1.2e-7 in ρ and u, the tests above), which the footprint, a
+// sum of population differences, carries over; the bound 1e-4 lies well between that and the faults
+// planted, which were caught: the cells behind the links left out of kRowStoresAll 0.16 / 0.14,
+// none of the open cells storing all 1.0 / 1.0.
+template <class L>
+static double open_wall_loads_mismatch(double& footprint) {
+  const int nx = 12, ny = 10, nz = 9;
+  struct Loads {
+    std::vector<float> pressure;
+    std::array<double, 3> ground, body;
+  };
+  auto build = [&](bool before) {
+    SolverConfig c;
+    c.extent = {nx, ny, nz};
+    c.tau = 0.58;
+    c.faces.fill(FaceKind::FarField);
+    c.u_inf = {-0.03, 0.012, 0.006};
+    c.sponge_cells = 2;
+    c.face_state_before_step = before;
+    Solver<L> s(c);
+    for (int k = 3; k < 6; ++k)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 4; i < 7; ++i) s.set_solid(i, j, k, 1);  // on the ground, against the y− face
+    s.set_ground(2.3, {-0.03, 0, 0});
+    s.commit_geometry();
+    s.initialize_uniform(1.0, c.u_inf);
+    s.run(40);
+    const auto gl = s.ground_loads();
+    const auto bl = s.body_loads(1);
+    return Loads{
+        gl.pressure, {gl.force[0], gl.force[1], gl.force[2]}, {bl.force[0], bl.force[1], bl.force[2]}};
+  };
+  const Loads a = build(false), b = build(true);
+  footprint = 0;
+  for (float p : a.pressure) footprint = std::max(footprint, double(std::abs(p)));
+  double worst = 0;
+  for (std::size_t n = 0; n < a.pressure.size(); ++n)
+    worst = std::max(worst, double(std::abs(a.pressure[n] - b.pressure[n])));
+  for (int d = 0; d < 3; ++d)
+    worst = std::max({worst, std::abs(a.ground[d] - b.ground[d]) / double(nx * ny),
+                      std::abs(a.body[d] - b.body[d]) / double(nx * ny)});
+  return worst / footprint;
+}
+
+TEST(RowEnds, OpenCellsThatWallLinksReadStoreAllTheirPopulations) {
+  double p19 = 0, p27 = 0;
+  const double w19 = open_wall_loads_mismatch<D3Q19>(p19), w27 = open_wall_loads_mismatch<D3Q27>(p27);
+  EXPECT_LT(w19, 1e-4) << "D3Q19";
+  EXPECT_LT(w27, 1e-4) << "D3Q27";
+  EXPECT_GT(p19, 1e-4);  // the sliding ground and the block load the ground
+  EXPECT_GT(p27, 1e-4);
+}
+
 #if defined(GYRO_OFFLOAD)
 // Host and device agree (waLBerla-style equivalence test): the same case with walls, a moving
 // body, open faces, sponge, LES, uniform and sparse forces, through the host backend and the offload
@@ -378,7 +440,8 @@ TEST(HostDevice, SameStepOnBothBackends) {
   Solver<D3Q19, core::Device> d(c);
   run_mixed_case<D3Q19>(h);
   run_mixed_case<D3Q19>(d);
-  const auto fh = h.populations_host(), fd = d.populations_host();
+  // what the fluid cells read: the host's open cells leave slots that nothing reads as they were
+  const auto fh = test::fluid_populations<D3Q19>(h), fd = test::fluid_populations<D3Q19>(d);
   ASSERT_EQ(fh.size(), fd.size());
   double worst = 0;
   for (std::size_t q = 0; q < fh.size(); ++q) worst = std::max(worst, double(std::abs(fh[q] - fd[q])));
