@@ -1022,7 +1022,8 @@ void Solver<L, B>::check_health() const {
   // Rare path: find the first offending cell on the host and say where it is.
   const auto field = macroscopic_field();
   for (Index n = 0; n < grid_.n_cells; ++n) {
-    if (flag_type(flags_host_[std::size_t(n)]) == kSolid) continue;
+    // an open cell reads as the cell one in (readout_cell), which the search reaches itself
+    if (flag_type(flags_host_[std::size_t(n)]) != kFluid) continue;
     const Macro& m = field[std::size_t(n)];
     const bool bad = !std::isfinite(m.rho) || !std::isfinite(m.ux) || !std::isfinite(m.uy) ||
                      !std::isfinite(m.uz) || m.rho < cfg_.watchdog_rho_min || m.rho > cfg_.watchdog_rho_max;
