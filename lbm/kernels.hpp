@@ -379,6 +379,10 @@ struct RowEndStep {
   // state found there (open_row_after), not by FaceRowPrepass before the step. The solver sets it on
   // the host backend where every axis has 3 cells or more
   bool rows_after = false;
+  // bit f: the populations face f's open cells send outwards wrap to cells that read nothing, so
+  // those cells may leave them out (put_open's Face): the opposite face is open, or (the top face)
+  // the ground's solid layers fill the bottom. The solver sets it
+  int outward_dead = 0;
 
   /// Before the row's bulk loop, while the cell one in from the x− end still holds its pre-step
   /// populations (no other cell touches them in esoteric pull): on a device (not x_after) the state
@@ -466,9 +470,9 @@ struct RowEndStep {
   /// Whether an open cell of face `Face` (−1: any) sends population c = (cx, cy, cz) to a cell that
   /// reads it next step: the interior, where c points inwards (c's component along the face's axis
   /// +1 on a low face, −1 on a high one). The others are dead where their cell is not near-solid and
-  /// the opposite face is open (the callers check both): the rest population and those
-  /// in the face's plane land on cells of the same face, open or solid, which read nothing; the
-  /// outward ones wrap to the opposite face's cells, open or solid too. Every readout of an open
+  /// the opposite face is open or solid (outward_dead; the callers check both): the rest population
+  /// and those in the face's plane land on cells of the same face, open or solid, which read
+  /// nothing; the outward ones wrap to the opposite face's cells, open or solid too. Every readout of an open
   /// cell reads the cell one in instead (readout_cell), and an open cell that a wall link reads
   /// stores all of them (kRowStoresAll), so nothing reads a dead slot.
   static constexpr bool live(int face, int cx, int cy, int cz) {
@@ -691,13 +695,13 @@ struct RowEndStep {
   /// `if constexpr` or a lambda returning it), GCC 12 vectorized neither variant (2026-12-24). With
   /// FaceRowPrepass before the step, the face rows' state was a pass of its own over their inner rows, 3.5 %
   /// of the frame's bulk pass at 128³ on the Zen 5 host (docs/BENCHMARKS.md).
-  /// With near (an open cell of the row read by a wall link, kRowStoresAll), a profile or the
-  /// opposite face not open, its cells store every population; else only the live ones (put_open's
-  /// Face).
+  /// With near (an open cell of the row read by a wall link, kRowStoresAll), a profile or its
+  /// outward populations read (not outward_dead), its cells store every population; else only the
+  /// live ones (put_open's Face).
   template <bool Mixed>
   void open_row_after(int face, int j, int k, int ji, int ki, bool near) const {
     if (open.profile) return open_row_after<Mixed, true, -1>(face, j, k, ji, ki);
-    if (near || open.kind[face ^ 1] == 0) return open_row_after<Mixed, false, -1>(face, j, k, ji, ki);
+    if (near || !((outward_dead >> face) & 1)) return open_row_after<Mixed, false, -1>(face, j, k, ji, ki);
     switch (face) {
       case 2:
         return open_row_after<Mixed, false, 2>(face, j, k, ji, ki);
@@ -807,15 +811,15 @@ struct RowEndStep {
   /// (docs/BENCHMARKS.md, 2026-12-20). On the AMD hosts since (-march=znver1) GCC 12 leaves this loop
   /// scalar, its stores being a row apart (-fopt-info-vec, 2026-12-21), as it does the fluid x ends
   /// of rows(); on the Zen 5 host of 2026-12-23 (AVX-512) it vectorizes them all.
-  /// With near (an open cell read by a wall link, row_end_stores_all), a profile, the opposite face
-  /// not open, nx < 3 (the readouts' inner cell would lie on the face) or the device's way (not
-  /// x_after: face_state_before_step, the tests' reference), every population is stored; else only
-  /// the live ones (put_open's Face).
+  /// With near (an open cell read by a wall link, row_end_stores_all), a profile, its outward
+  /// populations read (not outward_dead), nx < 3 (the readouts' inner cell would lie on the face) or the
+  /// device's way (not x_after: face_state_before_step, the tests' reference), every population is stored;
+  /// else only the live ones (put_open's Face).
   void open_x_end(int face, int j, int k, int n, Index xp, Index xm, bool all_open, bool near) const {
     if (open.profile) {
       all_open ? open_x_end<true, true, -1>(face, j, k, n, xp, xm)
                : open_x_end<true, false, -1>(face, j, k, n, xp, xm);
-    } else if (near || open.kind[face ^ 1] == 0 || bulk.g.nx < 3 || !x_after) {
+    } else if (near || !((outward_dead >> face) & 1) || bulk.g.nx < 3 || !x_after) {
       all_open ? open_x_end<false, true, -1>(face, j, k, n, xp, xm)
                : open_x_end<false, false, -1>(face, j, k, n, xp, xm);
     } else if (face == 0) {

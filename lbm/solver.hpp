@@ -214,6 +214,12 @@ class Solver {
   /// Parity of the step that left the state in memory (initialize stores it as an odd one).
   bool last_step_odd() const { return (steps_ % 2) == 0; }
   void compute_link_fractions(const std::vector<Index>& near);
+  /// Whether the link from cell (i, j, k) along c_q is a wall link: it ends in a solid, and it does
+  /// not leave through an open face the cell lies on. Such a link wraps to the far side of the
+  /// lattice (the ground's bottom layer, for the top face's cells), where no wall is: the open cell
+  /// sends its face's equilibrium whatever would come back, so a wall link there would load the
+  /// wall with a force that is not there and make the cell near-solid for nothing.
+  bool is_wall_link(int i, int j, int k, int q) const;
   // moves the ground's links that fill whole rows [1, nx − 1) out of the sorted table, as rows
   std::vector<GroundLinkRow> take_ground_rows(std::vector<WallLink>& table) const;
   /// Whether the host writes the open y and z faces' rows after their inner rows (RowEndStep::

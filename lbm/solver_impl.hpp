@@ -190,6 +190,19 @@ WallLinks Solver<L, B>::link_view() const {
 }
 
 template <class L, class B>
+bool Solver<L, B>::is_wall_link(int i, int j, int k, int q) const {
+  const Grid& g = grid_;
+  if (flag_type(flags_host_[std::size_t(g.neighbour(i, j, k, L::cx(q), L::cy(q), L::cz(q)))]) != kSolid)
+    return false;
+  const int x[3] = {i, j, k}, n[3] = {g.nx, g.ny, g.nz}, c[3] = {L::cx(q), L::cy(q), L::cz(q)};
+  for (int a = 0; a < 3; ++a) {
+    if (c[a] < 0 && x[a] == 0 && cfg_.faces[2 * a] != FaceKind::Periodic) return false;
+    if (c[a] > 0 && x[a] == n[a] - 1 && cfg_.faces[2 * a + 1] != FaceKind::Periodic) return false;
+  }
+  return true;
+}
+
+template <class L, class B>
 void Solver<L, B>::compute_link_fractions(const std::vector<Index>& near) {
   const Grid& g = grid_;
   std::vector<float> q(near.size() * L::Q, 0.5f);
@@ -199,12 +212,13 @@ void Solver<L, B>::compute_link_fractions(const std::vector<Index>& near) {
     int i, j, k;
     g.coords(near[m], i, j, k);
     for (int d = 1; d < L::Q; ++d) {
+      if (!is_wall_link(i, j, k, d)) continue;
       const Index ahead = g.neighbour(i, j, k, L::cx(d), L::cy(d), L::cz(d));
       const Flag fb = flags_host_[std::size_t(ahead)];
-      if (flag_type(fb) != kSolid) continue;
       // the ground fills the bottom layers, so a link up into it crosses the z axis's wrap; from a
       // fluid cell (a periodic z axis) its wall fraction k − z_g would be wrong. An open top face's
-      // cells take their equilibrium whatever such a link returns
+      // cells have no such link (is_wall_link); an open side face's cell takes its equilibrium
+      // whatever such a link returns
       if (flag_material(fb) == ground_.material && L::cz(d) > 0 &&
           flag_type(flags_host_[std::size_t(near[m])]) != kOpen && ground_wrap_cell_ < 0)
         ground_wrap_cell_ = near[m];
@@ -336,13 +350,11 @@ void Solver<L, B>::commit_geometry() {
           if (absorbs[2 * a + 1]) dist = std::min(dist, n[a] - 1 - x[a]);
         }
         if (flag_type(fl) == kFluid && dist < cfg_.sponge_cells) fl |= kSponge;
-        for (int q = 1; q < L::Q; ++q) {
-          const Index nb = g.neighbour(i, j, k, L::cx(q), L::cy(q), L::cz(q));
-          if (flag_type(flags_host_[std::size_t(nb)]) == kSolid) {
+        for (int q = 1; q < L::Q; ++q)
+          if (is_wall_link(i, j, k, q)) {
             fl |= kNearSolid;
             break;
           }
-        }
         // the row ends do the x edges, and the open cells of the y and z faces' rows (RowEndStep)
         if (is_static_special(fl) && !(fl & kEdge) && flag_type(fl) != kOpen) special.push_back(c);
         if (fl & kNearSolid) near.push_back(c);
@@ -375,8 +387,7 @@ void Solver<L, B>::commit_geometry() {
     int i, j, k;
     g.coords(c, i, j, k);
     for (int q = 1; q < L::Q; ++q)
-      if (flag_type(flags_host_[std::size_t(g.neighbour(i, j, k, L::cx(q), L::cy(q), L::cz(q)))]) == kSolid)
-        stores_all(g.neighbour(i, j, k, -L::cx(q), -L::cy(q), -L::cz(q)));
+      if (is_wall_link(i, j, k, q)) stores_all(g.neighbour(i, j, k, -L::cx(q), -L::cy(q), -L::cz(q)));
   }
   row_types_ = core::Buffer<std::uint8_t, B>(Index(types.size()));
   row_types_.copy_from_host(types.data(), Index(types.size()));
@@ -795,6 +806,11 @@ void Solver<L, B>::step() {
   const int x_rows = x_face_state_by_rows();
   // the host finds the x faces' state after the rows (RowEndStep::x_after)
   const bool after = !B::on_device && !cfg_.face_state_before_step;
+  // the faces whose outward populations wrap to cells that read nothing (RowEndStep::outward_dead):
+  // the opposite face open, or under the top face the ground's solid layers
+  int outward_dead = 0;
+  for (int face = 0; face < 6; ++face)
+    if (open.kind[face ^ 1] != 0 || (face == 5 && ground_layers_ > 0)) outward_dead |= 1 << face;
   const std::uint8_t* row_types = row_types_.data();
   dispatch(odd, [&]<bool Les, bool Odd>() {
     t0 = now();
@@ -809,18 +825,19 @@ void Solver<L, B>::step() {
         const BulkStep<L, Les, Odd, true, true, Keep> bulk{f, flags, g, p, sp};
         core::for_each_cell_with_row_ends(
             backend, box, bulk,
-            RowEndStep<L, Les, Odd, true, true, Keep>{bulk, open, row_types, x_rows, after, rows_after});
+            RowEndStep<L, Les, Odd, true, true, Keep>{bulk, open, row_types, x_rows, after, rows_after,
+                                                      outward_dead});
       });
     } else if (has_force || detail::kFewKernelsFor<B>) {
       const BulkStep<L, Les, Odd, true> bulk{f, flags, g, p, {}};
       core::for_each_cell_with_row_ends(
           backend, box, bulk,
-          RowEndStep<L, Les, Odd, true>{bulk, open, row_types, x_rows, after, rows_after});
+          RowEndStep<L, Les, Odd, true>{bulk, open, row_types, x_rows, after, rows_after, outward_dead});
     } else if constexpr (!detail::kFewKernelsFor<B>) {
       const BulkStep<L, Les, Odd, false> bulk{f, flags, g, p, {}};
       core::for_each_cell_with_row_ends(
           backend, box, bulk,
-          RowEndStep<L, Les, Odd, false>{bulk, open, row_types, x_rows, after, rows_after});
+          RowEndStep<L, Les, Odd, false>{bulk, open, row_types, x_rows, after, rows_after, outward_dead});
     }
     const TimePoint t1 = now();
     profile_.bulk += since(t0);
