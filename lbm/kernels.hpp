@@ -13,7 +13,8 @@
 ///   FacePrepass  macroscopic state next to each open face, read before the step (zero-gradient and
 ///                density extrapolation): a device's way; the host finds it in the row pass and keeps
 ///                only the x faces' edge cells off the open y and z faces here;
-///   read_cell    pre-collision populations of any cell (sampling, diagnostics), walls included;
+///   read_cell    pre-collision populations of a fluid cell (sampling, diagnostics), walls included
+///                (an open cell's are partly stale: readouts take the cell one in, readout_cell);
 ///   RefillKernel equilibrium written into cells the ground has just uncovered.
 #include <cstdint>
 

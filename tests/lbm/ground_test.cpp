@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "lbm/flags.hpp"
 #include "lbm/solver.hpp"
 
 using namespace gyro;
@@ -111,6 +112,37 @@ TEST(Ground, LinksIntoTheGroundThroughAPeriodicZAxisAreRefused) {
     for (int i = 0; i < 4; ++i) lid.set_solid(i, j, 7, 2);
   lid.commit_geometry();
   EXPECT_NO_THROW(lid.run(1));
+}
+
+// An open face's cell links only to what lies inside the lattice: a link that leaves through the face
+// it lies on wraps to the far side, where no wall is (Solver::is_wall_link). Over the ground, with
+// every face far field, the top face's cells would otherwise reach the ground's bottom layer through
+// the z wrap (five links each), and the x and y faces' cells at the ground's height the far face's
+// ground cells. So: no cell of the top face is near-solid (each was, before), and the cells at the
+// ground's height are, by their links straight into the ground below, open cells of the side faces
+// included. With the wrapped links counted (the fault planted) all 56 top cells were near-solid.
+TEST(Ground, OpenFacesHaveNoWallLinksThroughTheWrap) {
+  SolverConfig c;
+  c.extent = {8, 7, 9};
+  c.faces.fill(FaceKind::FarField);
+  c.u_inf = {-0.03, 0, 0};
+  Solver<D3Q19> s(c);
+  s.set_ground(2.4, {-0.03, 0, 0});
+  s.commit_geometry();
+  const Grid& g = s.grid();
+  ASSERT_EQ(s.ground_layers(), 3);
+  int top = 0, first = 0, open_first = 0;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const Flag up = s.host_flags()[std::size_t(g.linear(i, j, g.nz - 1))];
+      const Flag low = s.host_flags()[std::size_t(g.linear(i, j, 3))];
+      top += (up & kNearSolid) != 0;
+      first += (low & kNearSolid) != 0;
+      open_first += flag_type(low) == kOpen && (low & kNearSolid);
+    }
+  EXPECT_EQ(top, 0);
+  EXPECT_EQ(first, g.nx * g.ny);
+  EXPECT_EQ(open_first, 2 * (g.nx + g.ny) - 4);  // the side faces' cells of that layer
 }
 
 // The ground's links that fill whole rows are updated by rows (GroundRowPrepass), the rest from the
