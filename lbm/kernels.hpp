@@ -380,10 +380,11 @@ struct RowEndStep {
   // state found there (open_row_after), not by FaceRowPrepass before the step. The solver sets it on
   // the host backend where every axis has 3 cells or more
   bool rows_after = false;
-  // bit f: the populations face f's open cells send outwards wrap to cells that read nothing, so
-  // those cells may leave them out (put_open's Face): the opposite face is open, or (the top face)
-  // the ground's solid layers fill the bottom. The solver sets it
-  int outward_dead = 0;
+  // bit f: face f's open cells may store only their live populations (put_open's Face). The solver
+  // sets it on the host but for face_state_before_step, where the populations face f sends outwards
+  // wrap to cells that read nothing (the opposite face open, or under the top face the ground's solid
+  // layers), and for an x face where nx ≥ 3 (else the readouts' inner cell would lie on the face)
+  int lean_faces = 0;
 
   /// Before the row's bulk loop, while the cell one in from the x− end still holds its pre-step
   /// populations (no other cell touches them in esoteric pull): on a device (not x_after) the state
@@ -471,7 +472,7 @@ struct RowEndStep {
   /// Whether an open cell of face `Face` (−1: any) sends population c = (cx, cy, cz) to a cell that
   /// reads it next step: the interior, where c points inwards (c's component along the face's axis
   /// +1 on a low face, −1 on a high one). The others are dead where their cell is not near-solid and
-  /// the opposite face is open or solid (outward_dead; the callers check both): the rest population
+  /// the opposite face is open or solid (lean: lean_faces and no wall link): the rest population
   /// and those in the face's plane land on cells of the same face, open or solid, which read
   /// nothing; the outward ones wrap to the opposite face's cells, open or solid too. Every readout of an open
   /// cell reads the cell one in instead (readout_cell), and an open cell that a wall link reads
@@ -481,6 +482,10 @@ struct RowEndStep {
     const int c = face / 2 == 0 ? cx : (face / 2 == 1 ? cy : cz);
     return c == ((face & 1) ? -1 : 1);
   }
+  /// Whether the open cells of face `face` store only their live populations: a face of lean_faces,
+  /// no profile (that variant stays as it was, to keep the instances down), and none of the cells a
+  /// wall link reads (`near`: kRowStoresAll, row_end_stores_all).
+  bool lean(int face, bool near) const { return !open.profile && !near && ((lean_faces >> face) & 1); }
 
   /// Open cell n, its neighbours nb, its face state s (4 floats) and, with Profile, its profile
   /// pr[3m …] (the loop's index m, not a pointer of its own): its face's equilibrium written as
@@ -488,7 +493,7 @@ struct RowEndStep {
   /// stores stay unconditional: GCC 12 does not vectorize conditional ones, see BulkStep::update).
   /// Profile is a template argument and not a test on pr: GCC 12 leaves the loop-invariant test in
   /// the loop, and the loads under it keep the loop from vectorizing. With Face ≥ 0 (the open cells
-  /// of that face, none near-solid, the opposite face open) only the 5 (D3Q19) or 9 (D3Q27) live
+  /// of that face where lean) only the 5 (D3Q19) or 9 (D3Q27) live
   /// populations are stored (live): the frame's step at 128³ took 0.94–0.98 of the time of the one
   /// storing all 19, on the same solver in three processes (docs/BENCHMARKS.md, 2026-12-24).
   template <bool Profile, int Face = -1>
@@ -696,13 +701,11 @@ struct RowEndStep {
   /// `if constexpr` or a lambda returning it), GCC 12 vectorized neither variant (2026-12-24). With
   /// FaceRowPrepass before the step, the face rows' state was a pass of its own over their inner rows, 3.5 %
   /// of the frame's bulk pass at 128³ on the Zen 5 host (docs/BENCHMARKS.md).
-  /// With near (an open cell of the row read by a wall link, kRowStoresAll), a profile or its
-  /// outward populations read (not outward_dead), its cells store every population; else only the
-  /// live ones (put_open's Face).
+  /// Its cells store only their live populations where lean, else all (put_open's Face).
   template <bool Mixed>
   void open_row_after(int face, int j, int k, int ji, int ki, bool near) const {
     if (open.profile) return open_row_after<Mixed, true, -1>(face, j, k, ji, ki);
-    if (near || !((outward_dead >> face) & 1)) return open_row_after<Mixed, false, -1>(face, j, k, ji, ki);
+    if (!lean(face, near)) return open_row_after<Mixed, false, -1>(face, j, k, ji, ki);
     switch (face) {
       case 2:
         return open_row_after<Mixed, false, 2>(face, j, k, ji, ki);
@@ -812,15 +815,12 @@ struct RowEndStep {
   /// (docs/BENCHMARKS.md, 2026-12-20). On the AMD hosts since (-march=znver1) GCC 12 leaves this loop
   /// scalar, its stores being a row apart (-fopt-info-vec, 2026-12-21), as it does the fluid x ends
   /// of rows(); on the Zen 5 host of 2026-12-23 (AVX-512) it vectorizes them all.
-  /// With near (an open cell read by a wall link, row_end_stores_all), a profile, its outward
-  /// populations read (not outward_dead), nx < 3 (the readouts' inner cell would lie on the face) or the
-  /// device's way (not x_after: face_state_before_step, the tests' reference), every population is stored;
-  /// else only the live ones (put_open's Face).
+  /// The open cells store only their live populations where lean, else all (put_open's Face).
   void open_x_end(int face, int j, int k, int n, Index xp, Index xm, bool all_open, bool near) const {
     if (open.profile) {
       all_open ? open_x_end<true, true, -1>(face, j, k, n, xp, xm)
                : open_x_end<true, false, -1>(face, j, k, n, xp, xm);
-    } else if (near || !((outward_dead >> face) & 1) || bulk.g.nx < 3 || !x_after) {
+    } else if (!lean(face, near)) {
       all_open ? open_x_end<false, true, -1>(face, j, k, n, xp, xm)
                : open_x_end<false, false, -1>(face, j, k, n, xp, xm);
     } else if (face == 0) {

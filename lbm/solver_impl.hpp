@@ -806,11 +806,13 @@ void Solver<L, B>::step() {
   const int x_rows = x_face_state_by_rows();
   // the host finds the x faces' state after the rows (RowEndStep::x_after)
   const bool after = !B::on_device && !cfg_.face_state_before_step;
-  // the faces whose outward populations wrap to cells that read nothing (RowEndStep::outward_dead):
-  // the opposite face open, or under the top face the ground's solid layers
-  int outward_dead = 0;
-  for (int face = 0; face < 6; ++face)
-    if (open.kind[face ^ 1] != 0 || (face == 5 && ground_layers_ > 0)) outward_dead |= 1 << face;
+  // the faces whose open cells store only their live populations (RowEndStep::lean_faces): on the
+  // host's way, where the outward ones wrap to cells that read nothing (the opposite face open, or
+  // under the top face the ground's solid layers), an x face only with nx ≥ 3
+  int lean_faces = 0;
+  for (int face = 0; face < 6 && after; ++face)
+    if ((open.kind[face ^ 1] != 0 || (face == 5 && ground_layers_ > 0)) && (face > 1 || g.nx >= 3))
+      lean_faces |= 1 << face;
   const std::uint8_t* row_types = row_types_.data();
   dispatch(odd, [&]<bool Les, bool Odd>() {
     t0 = now();
@@ -823,21 +825,20 @@ void Solver<L, B>::step() {
       // dealt out dynamically no faster (2026-12-22)
       with_flag(cfg_.sponge_keeps_momentum, [&]<bool Keep>() {
         const BulkStep<L, Les, Odd, true, true, Keep> bulk{f, flags, g, p, sp};
-        core::for_each_cell_with_row_ends(
-            backend, box, bulk,
-            RowEndStep<L, Les, Odd, true, true, Keep>{bulk, open, row_types, x_rows, after, rows_after,
-                                                      outward_dead});
+        core::for_each_cell_with_row_ends(backend, box, bulk,
+                                          RowEndStep<L, Les, Odd, true, true, Keep>{
+                                              bulk, open, row_types, x_rows, after, rows_after, lean_faces});
       });
     } else if (has_force || detail::kFewKernelsFor<B>) {
       const BulkStep<L, Les, Odd, true> bulk{f, flags, g, p, {}};
       core::for_each_cell_with_row_ends(
           backend, box, bulk,
-          RowEndStep<L, Les, Odd, true>{bulk, open, row_types, x_rows, after, rows_after, outward_dead});
+          RowEndStep<L, Les, Odd, true>{bulk, open, row_types, x_rows, after, rows_after, lean_faces});
     } else if constexpr (!detail::kFewKernelsFor<B>) {
       const BulkStep<L, Les, Odd, false> bulk{f, flags, g, p, {}};
       core::for_each_cell_with_row_ends(
           backend, box, bulk,
-          RowEndStep<L, Les, Odd, false>{bulk, open, row_types, x_rows, after, rows_after, outward_dead});
+          RowEndStep<L, Les, Odd, false>{bulk, open, row_types, x_rows, after, rows_after, lean_faces});
     }
     const TimePoint t1 = now();
     profile_.bulk += since(t0);
